@@ -1,0 +1,76 @@
+"""SymPy -> C99 expressions for the generated kernels.
+
+Small integer powers become products (pow() is slower and less exact for
+them), x^-1 becomes 1.0/x, and every number is printed as a double literal
+so that no integer division can occur.
+"""
+import sympy as sp
+from sympy.printing.c import C99CodePrinter
+
+
+class KernelPrinter(C99CodePrinter):
+    def __init__(self, names: dict):
+        super().__init__({"strict": False})
+        self._names = names
+
+    def _print_Symbol(self, expr):
+        return self._names.get(expr, expr.name)
+
+    def _print_Pow(self, expr):
+        base, exp = expr.args
+        b = self.parenthesize(base, sp.printing.precedence.PRECEDENCE["Mul"] + 1)
+        if exp == -1:
+            return f"1.0/{b}"
+        if exp.is_Integer and 2 <= exp <= 4:
+            return "(" + "*".join([b] * int(exp)) + ")"
+        if exp.is_Integer and -4 <= exp <= -2:
+            return "1.0/(" + "*".join([b] * int(-exp)) + ")"
+        if exp == sp.S.Half:
+            return f"sqrt({self._print(base)})"
+        if exp == -sp.S.Half:
+            return f"1.0/sqrt({self._print(base)})"
+        return f"pow({self._print(base)}, {self._print(exp)})"
+
+    def _print_Integer(self, expr):
+        return f"{int(expr)}.0"
+
+    def _print_Rational(self, expr):
+        return f"({int(expr.p)}.0/{int(expr.q)}.0)"
+
+    def _print_Float(self, expr):
+        return repr(float(expr))
+
+
+def c_names(kernel) -> dict:
+    """C identifiers: parameters p_<name>, the frequency w, temporaries as named."""
+    from .kernels import omega
+    from ..model import MODELS
+    names = {s: f"p_{s.name}" for s in MODELS[kernel.model].p}
+    names[omega] = "w"
+    return names
+
+
+def kernel_body(kernel, lanes: bool = False) -> dict:
+    """What the template needs: parameter loads, temporaries, output stores.
+    With ``lanes``, temporaries and the frequency are indexed by the lane
+    ``l`` (one frequency per lane, see the laned kernels in twst.c.jinja)."""
+    names = c_names(kernel)
+    if lanes:
+        from .kernels import omega
+        names[omega] = "w[l]"
+        names.update({sym: f"{sym.name}[l]" for sym, _ in kernel.program.assignments})
+    printer = KernelPrinter(names)
+    from ..model import MODELS
+    used = set()
+    for _, e in kernel.program.assignments:
+        used |= e.free_symbols
+    for v in kernel.outputs:
+        used |= sp.sympify(v).free_symbols
+    params = [(i, prm) for i, prm in enumerate(MODELS[kernel.model].parameters) if prm.symbol in used]
+    temps = [(sym.name, printer.doprint(expr)) for sym, expr in kernel.program.assignments]
+    stores = []
+    for a in kernel.arrays:
+        for idx, v in enumerate(a.values):
+            stores.append((a.name, idx, printer.doprint(sp.sympify(v))))
+    strides = {a.name: len(a.values) for a in kernel.arrays}
+    return {"params": params, "temps": temps, "stores": stores, "strides": strides}

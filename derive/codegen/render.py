@@ -1,0 +1,114 @@
+"""Rendering: one jinja2 environment (StrictUndefined: a missing variable is an
+error, never an empty string), the context every template gets, and the
+source hash that every generated file carries."""
+from __future__ import annotations
+
+import hashlib
+from functools import lru_cache
+from pathlib import Path
+
+import jinja2
+
+from ..derivation.lagrange import derive
+from ..derivation.outputs import outputs, paper_outputs
+from ..model import MODELS
+from . import kernels as K
+from .c_printer import kernel_body
+
+DERIVE_DIR = Path(__file__).resolve().parents[1]
+TEMPLATES = Path(__file__).with_name("templates")
+
+# Error codes of the generated C API: (value, macro, message).
+ERRORS = (
+    (0, "TWST_OK", "success"),
+    (1, "TWST_ERR_NULL", "a required pointer argument is NULL"),
+    (2, "TWST_ERR_NONFINITE", "a parameter or frequency is NaN or infinite"),
+    (3, "TWST_ERR_NONPOSITIVE", "a mass, inertia or stiffness is not positive"),
+    (4, "TWST_ERR_NEGATIVE", "a damping coefficient or length is negative"),
+    (5, "TWST_ERR_NEGATIVE_OMEGA", "a frequency is negative"),
+)
+
+
+# Frequency kernels that also get a 4-lane form: four frequencies per call, each
+# statement a short loop over lanes that compilers vectorize (SSE2/AVX/NEON)
+# and that hides the latency of the divisions.  Bulk calls use it; single
+# points and remainders use the scalar form.
+LANED = ("frf", "frf_out", "ratios")  # frf_dp: its laned form spills registers and runs slower
+LANES = 4
+
+
+class RenderError(RuntimeError):
+    pass
+
+
+@lru_cache(maxsize=None)
+def environment() -> jinja2.Environment:
+    return jinja2.Environment(
+        loader=jinja2.FileSystemLoader(str(TEMPLATES)),
+        undefined=jinja2.StrictUndefined,
+        trim_blocks=True, lstrip_blocks=True, keep_trailing_newline=True,
+        autoescape=False,
+    )
+
+
+def render(template: str, **context) -> str:
+    try:
+        return environment().get_template(template).render(**context)
+    except jinja2.TemplateError as exc:  # name the template and the line, not just "rendering failed"
+        line = getattr(exc, "lineno", None)
+        raise RenderError(f"template {template}{f' line {line}' if line else ''}: {exc}") from exc
+
+
+@lru_cache(maxsize=None)
+def source_hash() -> str:
+    """SHA-256 of everything that determines the generated files: the derive/
+    sources and templates, and the versions of the generator packages."""
+    import casadi
+    import sympy
+    h = hashlib.sha256()
+    for path in sorted(DERIVE_DIR.rglob("*")):
+        if path.is_file() and path.suffix in (".py", ".jinja", ".tex") and "__pycache__" not in path.parts:
+            h.update(path.relative_to(DERIVE_DIR).as_posix().encode())
+            h.update(path.read_bytes())
+    for name, version in (("sympy", sympy.__version__), ("casadi", casadi.__version__), ("jinja2", jinja2.__version__)):
+        h.update(f"{name}=={version}".encode())
+    return h.hexdigest()[:16]
+
+
+class _KernelView:
+    """A kernel with its C body attached, for the templates."""
+
+    def __init__(self, k):
+        self._k = k
+        self.body = kernel_body(k)
+        self.laned = k.uses_omega and k.name in LANED
+        self.lane_body = kernel_body(k, lanes=True) if self.laned else None
+
+    def __getattr__(self, name):
+        return getattr(self._k, name)
+
+
+def model_context(name: str) -> dict:
+    m = MODELS[name]
+    d = derive(name)
+    outs = outputs(d)
+    frf_outs = paper_outputs(d)
+    return {
+        "prefix": name, "PREFIX": name.upper(), "title": m.title,
+        "np": len(m.parameters), "nq": len(m.coordinates), "ny": len(m.road_inputs),
+        "nout": len(outs), "nfrf": len(frf_outs),
+        "param_list": ", ".join(p.symbol.name for p in m.parameters),
+        "parameters": list(enumerate(m.parameters)),
+        "coordinates": list(enumerate(m.coordinates)),
+        "road_inputs": list(enumerate(m.road_inputs)),
+        "outputs": list(enumerate(outs)),
+        "frf_doc": "of " + ", ".join(o.name for o in frf_outs),
+        "kernels": [_KernelView(k) for k in K.kernels(name)],
+    }
+
+
+def context() -> dict:
+    models = [model_context(n) for n in MODELS]
+    counts = [(f"{m['prefix']}_{k.name}", k.ops_before, k.ops_after) for m in models for k in m["kernels"]]
+    return {"models": models, "errors": ERRORS, "source_hash": source_hash(), "counts": counts, "lanes": LANES,
+            "tf_num": K.TF_NUM_LEN, "tf_den": K.TF_DEN_LEN}

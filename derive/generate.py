@@ -1,0 +1,82 @@
+"""Write every generated file: the verdicts, the equations document, the model
+description the runtime reads, the C sources and the CasADi functions.
+
+Each file is written whole to a temporary name and renamed into place, so an
+interrupted run never leaves a half-written file.
+"""
+from __future__ import annotations
+
+import json
+import os
+from pathlib import Path
+
+from .codegen import casadi_export, kernels
+from .codegen.render import context, render, source_hash
+from .derivation.lagrange import derive
+from .derivation.outputs import outputs, paper_outputs
+from .model import MODELS
+from .model.twst2 import RENAMING
+from .paper import report
+
+
+def _preamble(comment: str) -> str:
+    return render("util/file_preamble.jinja", comment=comment, source_hash=source_hash())
+
+
+def _write(path: Path, text, written: list) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(path.name + ".tmp")
+    if isinstance(text, bytes):
+        tmp.write_bytes(text)
+    else:
+        tmp.write_text(text)
+    os.replace(tmp, path)
+    written.append(path)
+
+
+def model_info() -> dict:
+    """What the runtime needs to know of each model, so that it never
+    hard-codes a parameter or output name."""
+    info = {"source_hash": source_hash(), "models": {}, "renaming_2dof": [list(r) for r in RENAMING]}
+    for name, m in MODELS.items():
+        d = derive(name)
+        info["models"][name] = {
+            "title": m.title,
+            "parameters": [{"name": p.symbol.name, "c_name": p.c_name, "unit": p.unit, "sign": p.sign,
+                            "description": p.description} for p in m.parameters],
+            "coordinates": [{"name": c.name, "unit": c.unit, "description": c.description} for c in m.coordinates],
+            "road_inputs": [{"name": r.name, "description": r.description} for r in m.road_inputs],
+            "outputs": [{"name": o.name, "unit": o.unit, "description": o.description} for o in outputs(d)],
+            "frf_outputs": [o.name for o in paper_outputs(d)],
+            "wheels": [{"name": w.name, "coordinate": w.coordinate} for w in m.wheels],
+            "tyres": [{"name": t.name, "wheel": t.wheel, "road_input": t.road_input} for t in m.tyres],
+            "notes": list(m.notes),
+        }
+    return info
+
+
+def generate(out: Path, verdicts) -> list:
+    written = []
+    ctx = context()
+    for template, name in (("c/twst.h.jinja", "twst.h"), ("c/twst.c.jinja", "twst.c"),
+                           ("c/twst_cdef.h.jinja", "twst_cdef.h")):
+        _write(out / "c" / name, render(template, **ctx), written)
+    record = report.as_json(verdicts)
+    record["generated"] = "generated — do not edit; written by make derive"
+    record["source_hash"] = source_hash()
+    record["mismatches"] = [v.id for v in verdicts if not v.agrees]
+    _write(out / "verification.json", json.dumps(record, indent=2, ensure_ascii=False) + "\n", written)
+    info = model_info()
+    info["generated"] = record["generated"]
+    _write(out / "model_info.json", json.dumps(info, indent=2, ensure_ascii=False) + "\n", written)
+    _write(out / "equations.md", report.markdown(verdicts, _preamble("<!--") ), written)
+    _write(out / "__init__.py", _preamble("#") + '"""Generated data of twst, installed as twst._generated."""\n', written)
+    for name in MODELS:
+        for fn in casadi_export.functions(name, kernels.kernels(name)):
+            path = out / "casadi" / f"{fn.name()}.casadi"
+            tmp = path.with_name(path.name + ".tmp")
+            path.parent.mkdir(parents=True, exist_ok=True)
+            fn.save(str(tmp))
+            os.replace(tmp, path)
+            written.append(path)
+    return written

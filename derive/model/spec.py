@@ -1,0 +1,213 @@
+"""The vocabulary a vehicle model is written in: coordinates, bodies, wheels,
+spring-dampers by their two ends, tyres by their wheel and road input.
+
+A model is *data*: nothing here knows about equations of motion.  The
+derivation stage (``derive.derivation``) turns a :class:`Model` into energies
+and Lagrange's equations; the code generator turns those into C and CasADi.
+
+Axes are ISO 8855 vehicle axes: X forward, Y left, Z up, origin at the body's
+centre of gravity in static equilibrium.  All coordinates are measured from
+static equilibrium, so gravity and the static spring preload cancel and do
+not appear in the potential energy.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Optional
+
+import sympy as sp
+
+
+@dataclass(frozen=True)
+class Parameter:
+    """A model parameter: its symbol, what it is, its SI unit, and which sign is
+    physical (``positive`` for masses, inertias and stiffnesses, ``nonnegative``
+    for damping and lengths).  The generated C checks inputs against ``sign``."""
+
+    symbol: sp.Symbol
+    description: str
+    unit: str
+    sign: str  # "positive" | "nonnegative"
+    c_name: str  # upper-case name used in generated index macros
+
+    def __post_init__(self):
+        if self.sign not in ("positive", "nonnegative"):
+            raise ValueError(f"parameter {self.symbol}: unknown sign rule {self.sign!r}")
+
+
+@dataclass(frozen=True)
+class Coordinate:
+    """A generalized coordinate: a symbol for its value, its LaTeX name as the
+    paper prints it, and what it measures."""
+
+    name: str
+    latex: str
+    description: str
+    unit: str
+
+    @property
+    def symbol(self) -> sp.Symbol:
+        return sp.Symbol(self.name, real=True)
+
+
+@dataclass(frozen=True)
+class Rotation:
+    """A rotational degree of freedom of a rigid body about a body axis through
+    its centre of gravity.  ``axis`` is a unit vector in vehicle axes; its sign
+    fixes the sign convention of the angle."""
+
+    coordinate: str
+    axis: tuple
+    inertia: sp.Expr  # moment of inertia about that axis
+
+
+@dataclass(frozen=True)
+class RigidBody:
+    """The sprung body: heave along Z plus optional rotations."""
+
+    name: str
+    mass: sp.Expr
+    heave: str
+    rotations: tuple = ()  # applied in this order: R = R(rot0) R(rot1) ...
+
+
+@dataclass(frozen=True)
+class Wheel:
+    """An unsprung mass that moves vertically only."""
+
+    name: str
+    mass: sp.Expr
+    coordinate: str
+
+
+@dataclass(frozen=True)
+class BodyPoint:
+    """A point fixed to a body, by its offset from the centre of gravity in
+    vehicle axes (forward, left, up)."""
+
+    body: str
+    offset: tuple
+
+
+@dataclass(frozen=True)
+class SpringDamper:
+    """A suspension strut: a linear spring and viscous damper in parallel
+    between a point on the body and a wheel.  Its deflection is the vertical
+    displacement of the body point relative to the wheel."""
+
+    name: str
+    stiffness: sp.Expr
+    damping: sp.Expr
+    top: BodyPoint
+    wheel: str
+
+
+@dataclass(frozen=True)
+class Tyre:
+    """A tyre: a linear spring (and optional damper) between a wheel and the
+    road displacement under it."""
+
+    name: str
+    stiffness: sp.Expr
+    wheel: str
+    road_input: str
+    damping: sp.Expr = sp.Integer(0)
+
+
+@dataclass(frozen=True)
+class RoadInput:
+    name: str
+    latex: str
+    description: str
+
+    @property
+    def symbol(self) -> sp.Symbol:
+        return sp.Symbol(self.name, real=True)
+
+
+@dataclass(frozen=True)
+class Model:
+    """A complete vehicle vibration model."""
+
+    name: str
+    title: str
+    coordinates: tuple  # Coordinate, in the order of the equations
+    parameters: tuple  # Parameter, in the order of the generated parameter vector
+    bodies: tuple  # RigidBody
+    wheels: tuple  # Wheel
+    struts: tuple  # SpringDamper
+    tyres: tuple  # Tyre
+    road_inputs: tuple  # RoadInput, in the order of the road-input vector
+    notes: tuple = field(default_factory=tuple)
+
+    def coordinate(self, name: str) -> Coordinate:
+        for c in self.coordinates:
+            if c.name == name:
+                return c
+        raise KeyError(f"model {self.name}: no coordinate {name!r}")
+
+    @property
+    def q(self) -> list:
+        return [c.symbol for c in self.coordinates]
+
+    @property
+    def y(self) -> list:
+        return [r.symbol for r in self.road_inputs]
+
+    @property
+    def p(self) -> list:
+        return [prm.symbol for prm in self.parameters]
+
+    @property
+    def wheel_coordinates(self) -> list:
+        return [w.coordinate for w in self.wheels]
+
+    def body(self, name: str) -> RigidBody:
+        for b in self.bodies:
+            if b.name == name:
+                return b
+        raise KeyError(f"model {self.name}: no body {name!r}")
+
+    def wheel(self, name: str) -> Wheel:
+        for w in self.wheels:
+            if w.name == name:
+                return w
+        raise KeyError(f"model {self.name}: no wheel {name!r}")
+
+    def validate(self) -> None:
+        """Every name a part refers to must exist, every coordinate must be
+        moved by exactly one body or wheel, and every symbol used must be a
+        declared parameter."""
+        names = [c.name for c in self.coordinates]
+        if len(set(names)) != len(names):
+            raise ValueError(f"model {self.name}: duplicate coordinate names")
+        owned = []
+        for b in self.bodies:
+            owned.append(b.heave)
+            owned.extend(r.coordinate for r in b.rotations)
+        owned.extend(w.coordinate for w in self.wheels)
+        if sorted(owned) != sorted(names):
+            raise ValueError(f"model {self.name}: coordinates {names} but bodies and wheels move {owned}")
+        declared = set(self.p)
+        used = set()
+        for b in self.bodies:
+            used |= sp.sympify(b.mass).free_symbols
+            for r in b.rotations:
+                used |= sp.sympify(r.inertia).free_symbols
+        for w in self.wheels:
+            used |= sp.sympify(w.mass).free_symbols
+        for s in self.struts:
+            self.body(s.top.body)
+            self.wheel(s.wheel)
+            used |= sp.sympify(s.stiffness).free_symbols | sp.sympify(s.damping).free_symbols
+            for o in s.top.offset:
+                used |= sp.sympify(o).free_symbols
+        roads = {r.name for r in self.road_inputs}
+        for t in self.tyres:
+            self.wheel(t.wheel)
+            if t.road_input not in roads:
+                raise ValueError(f"model {self.name}: tyre {t.name} on unknown road input {t.road_input!r}")
+            used |= sp.sympify(t.stiffness).free_symbols | sp.sympify(t.damping).free_symbols
+        undeclared = used - declared
+        if undeclared:
+            raise ValueError(f"model {self.name}: undeclared symbols {sorted(map(str, undeclared))}")

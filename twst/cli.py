@@ -1,0 +1,85 @@
+"""The ``twst`` command.  Every subcommand reports bad input as one line on
+stderr naming what and where, exits with status 2, and writes nothing."""
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+from . import info
+
+
+class UsageError(Exception):
+    """Bad input the user can act on: printed as one line, exit status 2."""
+
+
+# ------------------------------------------------------------------ check
+
+def _source_checkout() -> Path | None:
+    """A twst source tree to re-derive from: $TWST_SOURCE, or the current folder."""
+    for candidate in (os.environ.get("TWST_SOURCE"), os.getcwd()):
+        if candidate and (Path(candidate) / "derive" / "__main__.py").is_file():
+            return Path(candidate)
+    return None
+
+
+def _have_build_tools() -> bool:
+    import importlib.util
+    return all(importlib.util.find_spec(m) is not None for m in ("sympy", "jinja2", "casadi"))
+
+
+def cmd_check(args) -> int:
+    src = None if args.recorded else _source_checkout()
+    if src is not None and _have_build_tools():
+        cmd = [sys.executable, "-m", "derive", "check"] + (["--json"] if args.json else [])
+        return subprocess.run(cmd, cwd=src).returncode
+    if args.derive:
+        raise UsageError("--derive needs a twst source checkout (run from it or set TWST_SOURCE) "
+                         "with the build requirements (pip install -r requirements/derive.txt)")
+    record = info.verification()
+    if args.json:
+        print(json.dumps({"equations": record["equations"]}, indent=2, ensure_ascii=False))
+    else:
+        print(f"verdicts recorded by `make derive` (source hash {record['source_hash']}); "
+              "run from a source checkout to re-derive")
+        for e in record["equations"]:
+            detail = e["detail"] if len(e["detail"]) <= 110 else e["detail"][:107] + "..."
+            print(f"({e['id']:>2})  {e['status']:<13} {detail}")
+    return 1 if record.get("mismatches") else 0
+
+
+# ------------------------------------------------------------------ main
+
+def build_parser() -> argparse.ArgumentParser:
+    ap = argparse.ArgumentParser(prog="twst", description="Vibration and stability of the three-wheeled "
+                                 "scooter taxi: the paper's equations checked, its results reproduced.")
+    sub = ap.add_subparsers(dest="command", metavar="COMMAND", required=True)
+    c = sub.add_parser("check", help="verify the derived equations against the paper's eqs. (1)-(31)")
+    c.add_argument("--json", action="store_true", help="print {\"equations\": [{id, status, detail}, ...]}")
+    g = c.add_mutually_exclusive_group()
+    g.add_argument("--derive", action="store_true", help="insist on re-deriving (needs a source checkout)")
+    g.add_argument("--recorded", action="store_true", help="print the verdicts recorded at build time")
+    c.set_defaults(func=cmd_check)
+    return ap
+
+
+def main(argv=None) -> int:
+    parser = build_parser()
+    try:
+        args = parser.parse_args(argv)
+    except SystemExit as exc:  # argparse already printed its one-line usage error
+        return 2 if exc.code else 0
+    try:
+        return args.func(args)
+    except UsageError as exc:
+        print(f"twst {args.command}: {exc}", file=sys.stderr)
+        return 2
+    except BrokenPipeError:
+        return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
