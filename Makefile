@@ -14,8 +14,14 @@ REPORT  := build/report
 
 .PHONY: all venv derive check build test bench report clean
 
+## the main job on the paper's parameters: verify, build, write the report
 all: $(STAMP) build
 	$(BIN)/twst check
+	@mkdir -p build
+	$(BIN)/twst report --params paper --out $(REPORT)
+	@echo
+	@echo "report: $(abspath $(REPORT))/index.html"
+	@$(BIN)/twst summary --params paper
 
 $(BIN)/pip:
 	$(PYTHON) -m venv $(VENV)
@@ -62,6 +68,7 @@ build/twst.pc: Makefile
 	printf 'prefix=%s\nlibdir=$${prefix}\nincludedir=$${prefix}/include\n\nName: twst\nDescription: TWST vibration models, generated C\nVersion: 0.1.0\nLibs: -L$${libdir} -ltwst -lm\nCflags: -I$${includedir}\n' "$(abspath build)" > $@
 
 report: $(STAMP)
+	@mkdir -p build
 	$(BIN)/twst report --params paper --out $(REPORT)
 
 test: $(STAMP) build

@@ -4,7 +4,8 @@ it prints numbers and the targets they are held against.
 
 1. derivation + verification wall time (target < 10 s), in a fresh process;
 2. 6-DOF FRF throughput: compiled library vs NumPy's batched np.linalg.solve
-   (targets >= 30x) and python-control's frequency_response (>= 100x);
+   (targets >= 30x) and python-control's frequency_response (>= 100x), at
+   2,000 and 20,000 frequency points;
 3. cost of twst6_frf_dp (full parameter Jacobian) relative to one twst6_frf
    point (target <= 6x; central differences cost 24x).
 """
@@ -47,7 +48,7 @@ def derivation_time():
           f"{wall:.2f} s including interpreter and SymPy import   [target < 10 s]")
 
 
-def frf_throughput(n=20000, n_control=2000):
+def frf_throughput(n, n_control=2000):
     w = np.linspace(0.5, 100.0, n)
     re = np.empty((n, 6, 3))
     im = np.empty((n, 6, 3))
@@ -81,7 +82,8 @@ def frf_throughput(n=20000, n_control=2000):
     h_ctrl = np.moveaxis(np.asarray(python_control().complex).reshape(6, 3, -1), -1, 0)
     assert np.allclose(h_ctrl, twst.TWST6.frf(P6, wc), rtol=1e-8, atol=1e-12)
     per = lambda t, m: t / m * 1e9  # noqa: E731  ns per frequency point
-    print(f"2. 6-DOF FRF, ns per frequency point (6 DOFs x 3 road inputs), {n} points:")
+    print(f"2. 6-DOF FRF, ns per frequency point (6 DOFs x 3 road inputs), {n} points "
+          f"({n * 18 * 16 / 1e6:.1f} MB of results per call):")
     print(f"   compiled twst6_frf (C call, arrays preallocated) {per(t_raw, n):9.1f}")
     print(f"   twst.TWST6.frf (Python API, complex result)      {per(t_api, n):9.1f}")
     print(f"   NumPy batched np.linalg.solve (incl. forming Z)   {per(t_np, n):9.1f}")
@@ -91,40 +93,29 @@ def frf_throughput(n=20000, n_control=2000):
           f"{per(t_ctrl, n_control) / per(t_api, n):7.1f}x   [target >= 100x]")
 
 
-def jacobian_cost(n=20000):
-    w = np.linspace(0.5, 100.0, n)
-    re, im = np.empty((n, 6, 3)), np.empty((n, 6, 3))
-    dre, dim = np.empty((n, 6, 3, 12)), np.empty((n, 6, 3, 12))
-    p_buf, w_buf = _buf(P6), _buf(w)
-    bufs = [_buf(a) for a in (re, im, dre, dim)]
-    fd_p = np.empty((24, 12))
-    for k in range(12):
-        h = 1e-6 * P6[k]
-        fd_p[2 * k], fd_p[2 * k + 1] = P6, P6
-        fd_p[2 * k, k] += h
-        fd_p[2 * k + 1, k] -= h
-    fd_re, fd_im = np.empty((24, n, 6, 3)), np.empty((24, n, 6, 3))
-    fd_bufs = [_buf(fd_p), _buf(fd_re), _buf(fd_im)]
-
-    def frf():
-        lib.twst6_frf(p_buf, n, w_buf, bufs[0], bufs[1])
-
-    def frf_dp():
-        lib.twst6_frf_dp_n(p_buf, n, w_buf, bufs[2], bufs[3])
-
-    def central_differences():
-        lib.twst6_frf_batch(24, fd_bufs[0], n, w_buf, fd_bufs[1], fd_bufs[2])
-
-    t_frf, t_dp, t_fd = best_of([frf, frf_dp, central_differences])
-    print(f"3. full parameter Jacobian dH/dp (12 parameters x 6 x 3), {n} frequency points:")
-    print(f"   twst6_frf_dp    {t_dp / n * 1e9:8.1f} ns per point = {t_dp / t_frf:5.2f}x one twst6_frf point   "
-          "[target <= 6x]")
-    print(f"   central differences (24 FRF evaluations) {t_fd / n * 1e9:8.1f} ns per point = "
-          f"{t_fd / t_frf:5.2f}x")
+def jacobian_cost():
+    """Timed in C (bench/jacobian_cost.c), so that no Python call overhead enters."""
+    import shutil
+    import tempfile
+    cc = shutil.which("cc") or shutil.which("gcc")
+    with tempfile.TemporaryDirectory() as tmp:
+        exe = Path(tmp) / "jacobian_cost"
+        subprocess.run([cc, "-std=c99", "-O3", f"-I{ROOT / 'generated' / 'c'}", str(ROOT / "bench" / "jacobian_cost.c"),
+                        str(ROOT / "generated" / "c" / "twst.c"), "-lm", "-o", str(exe)], check=True)
+        single_frf, single_dp, bulk_frf, bulk_dp, fd = map(float, subprocess.run(
+            [str(exe)], capture_output=True, text=True).stdout.split())
+    print("3. full parameter Jacobian dH/dp (12 parameters x 6 x 3), ns per frequency point, timed in C (-O3):")
+    print(f"   twst6_frf, one point per call      {single_frf:8.1f}")
+    print(f"   twst6_frf_dp, one point per call   {single_dp:8.1f}  = {single_dp / single_frf:5.2f}x one twst6_frf "
+          "point   [target <= 6x]")
+    print(f"   twst6_frf, 64 points per call      {bulk_frf:8.1f}  (4-lane kernel)")
+    print(f"   twst6_frf_dp_n, 64 points per call {bulk_dp:8.1f}  = {bulk_dp / bulk_frf:5.2f}x the 4-lane FRF point")
+    print(f"   central differences (24 FRF sets)  {fd:8.1f}  = {fd / bulk_frf:5.2f}x the 4-lane FRF point")
 
 
 if __name__ == "__main__":
     print(f"twst benchmarks — {time.strftime('%Y-%m-%d %H:%M')}, one run, best of interleaved repeats\n")
     derivation_time()
-    frf_throughput()
+    frf_throughput(2000)   # a typical sweep; results stay in cache
+    frf_throughput(20000)  # large: writing the results to memory bounds both sides
     jacobian_cost()

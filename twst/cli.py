@@ -12,8 +12,7 @@ from pathlib import Path
 from . import info
 
 
-class UsageError(Exception):
-    """Bad input the user can act on: printed as one line, exit status 2."""
+from .commands import UsageError, add_commands
 
 
 # ------------------------------------------------------------------ check
@@ -63,6 +62,7 @@ def build_parser() -> argparse.ArgumentParser:
     g.add_argument("--derive", action="store_true", help="insist on re-deriving (needs a source checkout)")
     g.add_argument("--recorded", action="store_true", help="print the verdicts recorded at build time")
     c.set_defaults(func=cmd_check)
+    add_commands(sub)
     return ap
 
 

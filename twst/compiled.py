@@ -102,12 +102,30 @@ class CompiledModel:
         return (re + 1j * im).reshape(p.shape[:-1] + (w.size, self.nfrf, self.ny))
 
     def frf_out(self, p, omega) -> np.ndarray:
-        """Complex response of every output, shape (n_omega, NOUT, NY)."""
+        """Complex response of every output (``output_names``), shape
+        p.shape[:-1] + (n_omega, NOUT, NY)."""
         p = self.params(p)
         w = self._omega(omega)
-        re, im = _out(w.size, self.nout, self.ny), _out(w.size, self.nout, self.ny)
-        self._check(self._fn("frf_out")(_buf(p), w.size, _buf(w), _buf(re), _buf(im)), p)
-        return re + 1j * im
+        sets = p.reshape(-1, self.np)
+        m = sets.shape[0]
+        re, im = _out(m, w.size, self.nout, self.ny), _out(m, w.size, self.nout, self.ny)
+        self._check(self._fn("frf_out_batch")(m, _buf(sets), w.size, _buf(w), _buf(re), _buf(im)), sets)
+        return (re + 1j * im).reshape(p.shape[:-1] + (w.size, self.nout, self.ny))
+
+    def static_tyre_loads(self, p, g: float = 9.80665) -> np.ndarray:
+        """Static load on each tyre [N], from the compiled matrices: gravity on
+        every translational coordinate, q_s = K^-1 f, load = tyre-force output
+        at q_s.  Shape p.shape[:-1] + (number of tyres,)."""
+        p = self.params(p)
+        translational = np.array([c["unit"] == "m" for c in self.info["coordinates"]], dtype=float)
+        tyre_rows = [i for i, n in enumerate(self.output_names) if n.startswith("tyre_")]
+        out = []
+        for row in p.reshape(-1, self.np):
+            M, _, K, _ = self.mck(row)
+            _, _, C, _ = self.ss(row)
+            q_static = np.linalg.solve(K, -g * M @ translational)
+            out.append(C[tyre_rows, : self.nq] @ q_static)
+        return np.array(out).reshape(p.shape[:-1] + (len(tyre_rows),))
 
     def frf_dp(self, p, omega) -> np.ndarray:
         """Exact dH/dp, shape (n_omega, NFRF, NY, NP)."""

@@ -1,6 +1,6 @@
 /*
  * generated — do not edit.  Written by `make derive` (python -m derive generate)
- * from template c/twst.c.jinja; source hash 8774b44b45e60368
+ * from template c/twst.c.jinja; source hash 791f3dfb07689a5e
  * (SHA-256 of derive/ and the pinned generator versions).
  * Operation counts per kernel, before CSE (every temporary expanded) -> after CSE (as emitted):
  *   twst6_mck                  81 ->     56
@@ -25,6 +25,16 @@
 
 /* Frequencies evaluated together by the laned kernels (see render.py). */
 #define TWST_LANES 4
+
+/* With GCC on x86-64 Linux the laned kernels are compiled twice, for AVX2 and
+ * for the baseline, and the loader picks one for the running CPU (ifunc).
+ * Define TWST_NO_TARGET_CLONES to build the baseline only. */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) && \
+    !defined(TWST_NO_TARGET_CLONES)
+#define TWST_LANE_TARGETS __attribute__((target_clones("avx2", "default")))
+#else
+#define TWST_LANE_TARGETS
+#endif
 
 const char *twst_strerror(int code)
 {
@@ -2384,7 +2394,7 @@ static void twst6_frf_kernel(const double *p, double w, double *re, double *im)
 
 /* The same, for TWST_LANES frequencies w[TWST_LANES] at once; output lane l at
  * offset l * (size of one point's output). */
-static void twst6_frf_kernel_lanes(const double *p, const double *w, double *re, double *im)
+TWST_LANE_TARGETS static void twst6_frf_kernel_lanes(const double *p, const double *w, double *re, double *im)
 {
     int l;
     const double p_m1 = p[0];
@@ -2947,7 +2957,7 @@ static void twst6_frf_out_kernel(const double *p, double w, double *re, double *
 
 /* The same, for TWST_LANES frequencies w[TWST_LANES] at once; output lane l at
  * offset l * (size of one point's output). */
-static void twst6_frf_out_kernel_lanes(const double *p, const double *w, double *re, double *im)
+TWST_LANE_TARGETS static void twst6_frf_out_kernel_lanes(const double *p, const double *w, double *re, double *im)
 {
     int l;
     const double p_m1 = p[0];
@@ -4659,6 +4669,27 @@ int twst6_frf_batch(size_t m, const double *p, size_t n, const double *omega, do
     return TWST_OK;
 }
 
+int twst6_frf_out_batch(size_t m, const double *p, size_t n, const double *omega, double *re, double *im)
+{
+    int rc;
+    size_t j, i;
+    const size_t stride = (size_t)TWST6_NOUT * TWST6_NY;
+    if (m == 0 || n == 0) return TWST_OK;
+    if (!p || !omega || !re || !im) return TWST_ERR_NULL;
+    for (j = 0; j < m; ++j)
+        if ((rc = twst6_check_p(p + j * TWST6_NP)) != TWST_OK) return rc;
+    if ((rc = twst_check_omega(n, omega)) != TWST_OK) return rc;
+    for (j = 0; j < m; ++j) {
+        const double *pj = p + j * TWST6_NP;
+        double *rj = re + j * n * stride, *ij = im + j * n * stride;
+        for (i = 0; i + TWST_LANES <= n; i += TWST_LANES)
+            twst6_frf_out_kernel_lanes(pj, omega + i, rj + i * stride, ij + i * stride);
+        for (; i < n; ++i)
+            twst6_frf_out_kernel(pj, omega[i], rj + i * stride, ij + i * stride);
+    }
+    return TWST_OK;
+}
+
 int twst6_frf_dp(const double *p, double omega, double *dre, double *dim)
 {
     int rc;
@@ -4910,7 +4941,7 @@ static void twst2_frf_kernel(const double *p, double w, double *re, double *im)
 
 /* The same, for TWST_LANES frequencies w[TWST_LANES] at once; output lane l at
  * offset l * (size of one point's output). */
-static void twst2_frf_kernel_lanes(const double *p, const double *w, double *re, double *im)
+TWST_LANE_TARGETS static void twst2_frf_kernel_lanes(const double *p, const double *w, double *re, double *im)
 {
     int l;
     const double p_m1 = p[0];
@@ -5031,7 +5062,7 @@ static void twst2_frf_out_kernel(const double *p, double w, double *re, double *
 
 /* The same, for TWST_LANES frequencies w[TWST_LANES] at once; output lane l at
  * offset l * (size of one point's output). */
-static void twst2_frf_out_kernel_lanes(const double *p, const double *w, double *re, double *im)
+TWST_LANE_TARGETS static void twst2_frf_out_kernel_lanes(const double *p, const double *w, double *re, double *im)
 {
     int l;
     const double p_m1 = p[0];
@@ -5273,7 +5304,7 @@ static void twst2_ratios_kernel(const double *p, double w, double *ratio)
 
 /* The same, for TWST_LANES frequencies w[TWST_LANES] at once; output lane l at
  * offset l * (size of one point's output). */
-static void twst2_ratios_kernel_lanes(const double *p, const double *w, double *ratio)
+TWST_LANE_TARGETS static void twst2_ratios_kernel_lanes(const double *p, const double *w, double *ratio)
 {
     int l;
     const double p_m1 = p[0];
@@ -5368,6 +5399,27 @@ int twst2_frf_batch(size_t m, const double *p, size_t n, const double *omega, do
             twst2_frf_kernel_lanes(pj, omega + i, rj + i * stride, ij + i * stride);
         for (; i < n; ++i)
             twst2_frf_kernel(pj, omega[i], rj + i * stride, ij + i * stride);
+    }
+    return TWST_OK;
+}
+
+int twst2_frf_out_batch(size_t m, const double *p, size_t n, const double *omega, double *re, double *im)
+{
+    int rc;
+    size_t j, i;
+    const size_t stride = (size_t)TWST2_NOUT * TWST2_NY;
+    if (m == 0 || n == 0) return TWST_OK;
+    if (!p || !omega || !re || !im) return TWST_ERR_NULL;
+    for (j = 0; j < m; ++j)
+        if ((rc = twst2_check_p(p + j * TWST2_NP)) != TWST_OK) return rc;
+    if ((rc = twst_check_omega(n, omega)) != TWST_OK) return rc;
+    for (j = 0; j < m; ++j) {
+        const double *pj = p + j * TWST2_NP;
+        double *rj = re + j * n * stride, *ij = im + j * n * stride;
+        for (i = 0; i + TWST_LANES <= n; i += TWST_LANES)
+            twst2_frf_out_kernel_lanes(pj, omega + i, rj + i * stride, ij + i * stride);
+        for (; i < n; ++i)
+            twst2_frf_out_kernel(pj, omega[i], rj + i * stride, ij + i * stride);
     }
     return TWST_OK;
 }

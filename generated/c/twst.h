@@ -1,6 +1,6 @@
 /*
  * generated — do not edit.  Written by `make derive` (python -m derive generate)
- * from template c/twst.h.jinja; source hash 8774b44b45e60368
+ * from template c/twst.h.jinja; source hash 791f3dfb07689a5e
  * (SHA-256 of derive/ and the pinned generator versions).
  * Operation counts per kernel, before CSE (every temporary expanded) -> after CSE (as emitted):
  *   twst6_mck                  81 ->     56
@@ -44,7 +44,7 @@
 extern "C" {
 #endif
 
-#define TWST_SOURCE_HASH "8774b44b45e60368"
+#define TWST_SOURCE_HASH "791f3dfb07689a5e"
 
 /* ---- error codes ------------------------------------------------------ */
 #define TWST_OK                  0  /* success */
@@ -125,6 +125,9 @@ int twst6_frf_batch(size_t m, const double *p, size_t n, const double *omega, do
  *  re, im [n][NOUT][NY]. */
 int twst6_frf_out(const double *p, size_t n, const double *omega, double *re, double *im);
 
+/** twst6_frf_out for m parameter sets p[m][NP]: re, im [m][n][NOUT][NY]. */
+int twst6_frf_out_batch(size_t m, const double *p, size_t n, const double *omega, double *re, double *im);
+
 /** Exact parameter sensitivities of twst6_frf at one frequency:
  *  dre, dim [NFRF][NY][NP], parameter index last. */
 int twst6_frf_dp(const double *p, double omega, double *dre, double *dim);
@@ -178,6 +181,9 @@ int twst2_frf_batch(size_t m, const double *p, size_t n, const double *omega, do
 /** Frequency response of every output (TWSTn_OUT_*) to each road input:
  *  re, im [n][NOUT][NY]. */
 int twst2_frf_out(const double *p, size_t n, const double *omega, double *re, double *im);
+
+/** twst2_frf_out for m parameter sets p[m][NP]: re, im [m][n][NOUT][NY]. */
+int twst2_frf_out_batch(size_t m, const double *p, size_t n, const double *omega, double *re, double *im);
 
 /** Exact parameter sensitivities of twst2_frf at one frequency:
  *  dre, dim [NFRF][NY][NP], parameter index last. */

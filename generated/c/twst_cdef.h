@@ -1,6 +1,6 @@
 /*
  * generated — do not edit.  Written by `make derive` (python -m derive generate)
- * from template c/twst_cdef.h.jinja; source hash 8774b44b45e60368
+ * from template c/twst_cdef.h.jinja; source hash 791f3dfb07689a5e
  * (SHA-256 of derive/ and the pinned generator versions).
 
  *
@@ -26,6 +26,7 @@ int twst6_ss(const double *p, double *A, double *B, double *C, double *D);
 int twst6_frf(const double *p, size_t n, const double *omega, double *re, double *im);
 int twst6_frf_batch(size_t m, const double *p, size_t n, const double *omega, double *re, double *im);
 int twst6_frf_out(const double *p, size_t n, const double *omega, double *re, double *im);
+int twst6_frf_out_batch(size_t m, const double *p, size_t n, const double *omega, double *re, double *im);
 int twst6_frf_dp(const double *p, double omega, double *dre, double *dim);
 int twst6_frf_dp_n(const double *p, size_t n, const double *omega, double *dre, double *dim);
 #define TWST2_NP 5
@@ -40,6 +41,7 @@ int twst2_ss(const double *p, double *A, double *B, double *C, double *D);
 int twst2_frf(const double *p, size_t n, const double *omega, double *re, double *im);
 int twst2_frf_batch(size_t m, const double *p, size_t n, const double *omega, double *re, double *im);
 int twst2_frf_out(const double *p, size_t n, const double *omega, double *re, double *im);
+int twst2_frf_out_batch(size_t m, const double *p, size_t n, const double *omega, double *re, double *im);
 int twst2_frf_dp(const double *p, double omega, double *dre, double *dim);
 int twst2_frf_dp_n(const double *p, size_t n, const double *omega, double *dre, double *dim);
 #define TWST2_TF_NUM 3

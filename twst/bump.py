@@ -1,0 +1,28 @@
+"""The CROW speed bump of eq. (10): a one-period cosine of height H and length
+L. Crossed at speed v, its oscillating part has angular frequency 2*pi*v/L
+and amplitude H/2 (eq. (12), with the time variable the paper leaves out)."""
+import math
+
+import numpy as np
+
+
+def omega_from_speed(speed_m_s, length_m):
+    """Excitation frequency [rad/s] of a bump of length L [m] crossed at v [m/s]."""
+    return 2 * math.pi * np.asarray(speed_m_s, dtype=float) / length_m
+
+
+def speed_from_omega(omega_rad_s, length_m):
+    """Speed [m/s] at which a bump of length L [m] excites omega [rad/s]."""
+    return np.asarray(omega_rad_s, dtype=float) * length_m / (2 * math.pi)
+
+
+def kmh(speed_m_s):
+    return np.asarray(speed_m_s) * 3.6
+
+
+def profile(t, speed_m_s, height_m, length_m):
+    """Road rise under the tyre [m] at time t [s], the bump starting at t = 0."""
+    t = np.asarray(t, dtype=float)
+    s = speed_m_s * t
+    inside = (s >= 0) & (s <= length_m)
+    return np.where(inside, height_m / 2 * (1 - np.cos(2 * math.pi * s / length_m)), 0.0)

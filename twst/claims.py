@@ -1,0 +1,161 @@
+"""The paper's quantitative claims (section 3 and the conclusion), each
+recomputed with the compiled model and given a verdict:
+``reproduced``, ``not reproduced`` (by how much, and the likely cause) or
+``not checkable`` (why)."""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .compiled import TWST2
+from .study import Sweep
+
+CRITERION_LIFT_M = 0.30  # the paper: a 28 deg roll 'amounts to lifting one of rear wheels by about 0.30 m'
+CRITERION_ROLL_DEG = 28.0
+
+
+@dataclass
+class Claim:
+    id: str
+    claim: str  # as the paper says it
+    computed: str  # what the model computes
+    verdict: str  # reproduced | not reproduced | not checkable
+    detail: str
+
+
+def _fmt(x, unit="m", digits=3):
+    return f"{x:.{digits}f} {unit}"
+
+
+def peak_frequency(p, lo=1.0, hi=60.0, n=5901) -> float:
+    """Frequency [rad/s] of the body's amplitude peak, from the compiled ratios on a fine grid."""
+    w = np.linspace(lo, hi, n)
+    mu = TWST2.ratios(p, w)[:, 0]
+    return float(w[int(np.argmax(mu))])
+
+
+def _grid_values(sw: Sweep, key):
+    return sorted({r[key] for r in sw.rows})
+
+
+def evaluate(sw: Sweep, track_m: float | None = None) -> list:
+    rows, claims = sw.rows, []
+    springs = _grid_values(sw, "k1_N_m")
+    loads = _grid_values(sw, "m1_kg")
+    wheels = _grid_values(sw, "m2_kg")
+    k2, c = rows[0]["k2_N_m"], rows[0]["c_N_s_m"]
+    ke = max(springs)
+    heavy = loads[-2:]  # '3 or 4 occupants': the two heaviest loads
+
+    # 1. resonance near 15.95 rad/s with ke and 3-4 occupants
+    peaks = [(m1, m2, peak_frequency([m1, m2, ke, k2, c])) for m1 in heavy for m2 in wheels]
+    lo, hi = min(p[2] for p in peaks), max(p[2] for p in peaks)
+    near = all(abs(p[2] - 15.95) / 15.95 <= 0.10 for p in peaks)
+    claims.append(Claim(
+        "resonance", f"Resonance near 15.95 rad/s with a {ke:,.0f} N/m spring and 3-4 occupants",
+        f"body amplitude peaks at {lo:.2f}-{hi:.2f} rad/s for m1 = {heavy[0]}-{heavy[1]} kg",
+        "reproduced" if near else "not reproduced",
+        f"Peak of |X1/X3| on a 0.01 rad/s grid, both wheel masses; verdict: within 10% of 15.95 rad/s. "
+        f"15.95 rad/s is this bump at {15.95 * 4.8 / (2 * math.pi) * 3.6:.1f} km/h."))
+
+    # 2. 48,000-51,000 N/m safe at both frequencies (the paper's criterion: peak-to-peak body motion vs 0.30 m)
+    mid = [r for r in rows if 48000 <= r["k1_N_m"] <= 51000]
+    worst_mid = max(mid, key=lambda r: r["body_peak_to_peak_m"])
+    ke_rows = [r for r in rows if r["k1_N_m"] == ke and r["m1_kg"] in heavy and np.isclose(r["omega_rad_s"], 15.95)]
+    ke_worst = max(ke_rows, key=lambda r: r["body_peak_to_peak_m"]) if ke_rows else None
+    safe = worst_mid["body_peak_to_peak_m"] < CRITERION_LIFT_M
+    lifted = sum(r["tyre_leaves_road"] for r in mid)
+    claims.append(Claim(
+        "safe_springs", "With 48,000-51,000 N/m the vehicle is safe at both excitation frequencies",
+        f"largest peak-to-peak body motion {_fmt(worst_mid['body_peak_to_peak_m'])} "
+        f"({worst_mid['k1_label'] or worst_mid['k1_N_m']}, {worst_mid['m1_kg']} kg, {worst_mid['omega_rad_s']} rad/s)"
+        + (f"; with {ke:,.0f} N/m and 3-4 occupants at 15.95 rad/s up to {_fmt(ke_worst['body_peak_to_peak_m'])}"
+           if ke_worst else ""),
+        "reproduced" if safe else "not reproduced",
+        f"By the paper's own criterion (twice the body amplitude against the {CRITERION_LIFT_M} m lift). "
+        f"But the dynamic tyre force exceeds the static wheel load at {lifted} of these {len(mid)} points: "
+        "the tyre leaves the road, so neither the linear model nor this criterion holds there."))
+
+    # 3. maximum body amplitude about 0.15 m
+    top = max(rows, key=lambda r: r["body_amplitude_m"])
+    rel = top["body_amplitude_m"] / 0.15 - 1
+    claims.append(Claim(
+        "max_amplitude", "Maximum body amplitude about 0.15 m (Figures 7-10)",
+        f"{_fmt(top['body_amplitude_m'])} at {top['k1_label'] or top['k1_N_m']}, {top['m1_kg']} kg, "
+        f"{top['m2_kg']} kg wheel, {top['omega_rad_s']} rad/s",
+        "reproduced" if abs(rel) <= 0.10 else "not reproduced",
+        f"{rel:+.0%} against 0.15 m (verdict: within 10%). Likely cause: the figures were 'reduced by 0.08 m "
+        "for plot clarity', so 0.15 m is a reading off shifted curves; the amplitudes here are not shifted."))
+
+    # 4. wheel mass has no significant effect
+    by_key = {}
+    for r in rows:
+        by_key.setdefault((r["omega_rad_s"], r["k1_N_m"], r["m1_kg"]), {})[r["m2_kg"]] = r["body_amplitude_m"]
+    changes = [abs(v[max(v)] / v[min(v)] - 1) for v in by_key.values() if len(v) == 2]
+    worst_change = max(changes) if changes else float("nan")
+    claims.append(Claim(
+        "wheel_mass", "Changing the wheel mass (7 vs 10.3 kg) has no significant effect on the body amplitude",
+        f"largest change of body amplitude {worst_change:.1%} over the grid",
+        "reproduced" if worst_change <= 0.05 else "not reproduced" if changes else "not checkable",
+        "Verdict: below 5% everywhere counts as no significant effect."))
+
+    # 5. Figure 6 phase lags: body 64 deg, wheel 43.71 deg
+    true_match = [r for r in rows if abs(r["body_phase_deg"] - 64) <= 1 and abs(r["wheel_phase_deg"] - 43.71) <= 1]
+    best = None
+    for r in rows:
+        mu = r["body_amplitude_m"] / sw.road_amplitude
+        tau = r["wheel_amplitude_m"] / sw.road_amplitude
+        if mu >= 1 and tau >= 1:
+            a, b = math.degrees(math.acos(1 / mu)), math.degrees(math.acos(1 / tau))
+            err = abs(a - 64) + abs(b - 43.71)
+            if best is None or err < best[0]:
+                best = (err, a, b, r)
+    wheel_lags = [r["wheel_phase_deg"] for r in rows]
+    detail = (f"No point of the grid has both lags within 1 deg; the wheel lags {min(wheel_lags):.1f}-"
+              f"{max(wheel_lags):.1f} deg at most. ")
+    if best:
+        err, a, b, r = best
+        detail += (f"Likely cause (closest match on the grid): eq. (29)'s acos(X3/X1), which is not a phase (see eq. (29) erratum): at "
+                   f"{r['k1_label'] or r['k1_N_m']}, {r['m1_kg']} kg, {r['m2_kg']} kg wheel, {r['omega_rad_s']} rad/s "
+                   f"it gives {a:.1f} deg (body) and {b:.2f} deg (wheel), where the true lags are "
+                   f"{r['body_phase_deg']:.1f} and {r['wheel_phase_deg']:.1f} deg.")
+    claims.append(Claim(
+        "phase_lags", "Figure 6: the body lags the road by about 64 deg and the wheel by 43.71 deg",
+        f"true lags on the grid: body {min(r['body_phase_deg'] for r in rows):.1f}-"
+        f"{max(r['body_phase_deg'] for r in rows):.1f} deg, wheel {min(wheel_lags):.1f}-{max(wheel_lags):.1f} deg",
+        "reproduced" if true_match else "not reproduced", detail))
+
+    # 6. 15.95 rad/s worse than 18.18 rad/s for ke
+    at = {w: max((r["body_amplitude_m"] for r in rows if r["k1_N_m"] == ke and np.isclose(r["omega_rad_s"], w)),
+                 default=float("nan")) for w in (15.95, 18.18)}
+    if all(math.isfinite(v) for v in at.values()):
+        claims.append(Claim(
+            "worse_1595", f"With {ke:,.0f} N/m the 15.95 rad/s bump profile is worse than 18.18 rad/s",
+            f"largest body amplitude {_fmt(at[15.95])} at 15.95 rad/s, {_fmt(at[18.18])} at 18.18 rad/s",
+            "reproduced" if at[15.95] > at[18.18] else "not reproduced", "Largest over loads and wheel masses."))
+
+    # 7. 28 deg roll = 0.30 m lift of one rear wheel
+    need_track = CRITERION_LIFT_M / math.sin(math.radians(CRITERION_ROLL_DEG))
+    if track_m:
+        lift = track_m * math.sin(math.radians(CRITERION_ROLL_DEG))
+        computed = (f"a rear track of {track_m:.2f} m lifts a wheel by {lift:.2f} m at 28 deg; 0.30 m needs a "
+                    f"{need_track:.2f} m track (or {math.degrees(math.asin(CRITERION_LIFT_M / track_m)):.1f} deg)")
+    else:
+        computed = f"0.30 m at 28 deg needs a rear track of {need_track:.2f} m"
+    claims.append(Claim(
+        "rollover", "A 28 deg rollover angle amounts to lifting one rear wheel by about 0.30 m",
+        computed, "not checkable",
+        "The paper gives no track width, and the 2-DOF corner model has no roll. A vehicle tipping about one rear "
+        "wheel lifts the other by track x sin(roll); typical auto-rickshaw rear tracks are about 1.15 m. The paper "
+        "also compares twice the body amplitude (a vertical motion) with this lift, which are different things; and "
+        "wheel lift-off itself is outside a linear model (see the tyre-force limit)."))
+    return claims
+
+
+def liftoff_summary(sw: Sweep) -> str:
+    n, total = len(sw.liftoff), len(sw.rows)
+    ratios = [r["tyre_force_ratio"] for r in sw.rows]
+    return (f"the tyre would leave the road at {n} of {total} points (dynamic tyre force amplitude "
+            f"{min(ratios):.1f}-{max(ratios):.1f}x the static wheel load)")

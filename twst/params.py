@@ -1,0 +1,182 @@
+"""Parameter files: TOML, SI units, validated on load.
+
+A file (or a shipped preset, by name) has these tables, each optional but
+for at least one model table:
+
+    title = "..."                    # what this parameter set is
+    [corner]   m1 m2 k1 k2 c        # the 2-DOF rear corner (twst2), eqs. (7)-(9)
+    [vehicle]  m1 m2 Ixx ... b      # the 6-DOF vehicle (twst6), eqs. (1)-(6)
+    [labels]   k1 = [...]  occupants = [...]   # names for swept values (plots, CSV)
+    [bump]     height length [speed_kmh]       # CROW bump, eq. (10), m and km/h
+    [excitation] omega = [...]                 # rad/s; default: from bump speed
+
+A model parameter is a number, a list of numbers (swept), or a table
+``{ value = ..., source = "..." }`` saying where the number comes from.
+Parameter names, units and sign rules come from the generated model
+description, never from this file.  Every error is one line naming the file,
+the key and the reason (:class:`ParamError`).
+"""
+from __future__ import annotations
+
+import math
+import sys
+from dataclasses import dataclass, field
+from importlib import resources
+from pathlib import Path
+
+if sys.version_info >= (3, 11):
+    import tomllib
+else:  # pragma: no cover
+    import tomli as tomllib
+
+from . import info
+
+MODEL_TABLES = {"corner": "twst2", "vehicle": "twst6"}
+TOP_KEYS = {"title", "source", "notes", "corner", "vehicle", "labels", "bump", "excitation"}
+BUMP_KEYS = {"height": ("m", "positive"), "length": ("m", "positive"), "speed_kmh": ("km/h", "positive")}
+
+
+class ParamError(ValueError):
+    """A parameter file that cannot be used, with the reason in one line."""
+
+
+@dataclass
+class ParameterSet:
+    path: str
+    title: str
+    models: dict = field(default_factory=dict)   # table -> {param: [values]}
+    sources: dict = field(default_factory=dict)  # (table, param) -> source text
+    labels: dict = field(default_factory=dict)   # key -> list of str/num
+    bump: dict = field(default_factory=dict)
+    omega: list = field(default_factory=list)
+    notes: str = ""
+
+    def values(self, table: str) -> dict:
+        if table not in self.models:
+            raise ParamError(f"{self.path}: no [{table}] table (needed for model {MODEL_TABLES[table]})")
+        return self.models[table]
+
+    def single(self, table: str) -> list:
+        """The parameter vector of a table whose every value is a single number."""
+        vals = self.values(table)
+        names = info.parameter_names(MODEL_TABLES[table])
+        for n in names:
+            if len(vals[n]) != 1:
+                raise ParamError(f"{self.path}: key '{table}.{n}' has {len(vals[n])} values; this command needs one")
+        return [vals[n][0] for n in names]
+
+
+def preset_names() -> list:
+    return sorted(p.name[:-5] for p in resources.files("twst.presets").iterdir() if p.name.endswith(".toml"))
+
+
+def _number(where, value, unit, sign):
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise ParamError(f"{where}: must be a number in {unit}, got {value!r}")
+    v = float(value)
+    if not math.isfinite(v):
+        raise ParamError(f"{where}: must be finite, got {value!r}")
+    if sign == "positive" and v <= 0:
+        raise ParamError(f"{where}: must be positive ({unit}), got {value!r}")
+    if sign == "nonnegative" and v < 0:
+        raise ParamError(f"{where}: must not be negative ({unit}), got {value!r}")
+    return v
+
+
+def _values(path, key, raw, unit, sign):
+    """A number, a non-empty list of numbers, or {value, source}; returns (list, source)."""
+    where = f"{path}: key '{key}'"
+    source = ""
+    if isinstance(raw, dict):
+        extra = set(raw) - {"value", "source"}
+        if extra:
+            raise ParamError(f"{where}: unknown key '{sorted(extra)[0]}' (expected value, source)")
+        if "value" not in raw:
+            raise ParamError(f"{where}: table needs a 'value'")
+        source = raw.get("source", "")
+        if not isinstance(source, str):
+            raise ParamError(f"{where}.source: must be a string")
+        raw = raw["value"]
+    items = raw if isinstance(raw, list) else [raw]
+    if not items:
+        raise ParamError(f"{where}: empty list")
+    return [_number(f"{path}: key '{key}[{i}]'" if isinstance(raw, list) else where, v, unit, sign)
+            for i, v in enumerate(items)], source
+
+
+def parse(data: dict, path: str) -> ParameterSet:
+    unknown = sorted(set(data) - TOP_KEYS)
+    if unknown:
+        raise ParamError(f"{path}: unknown key '{unknown[0]}' (known: {', '.join(sorted(TOP_KEYS))})")
+    title = data.get("title", Path(path).stem)
+    if not isinstance(title, str):
+        raise ParamError(f"{path}: key 'title': must be a string")
+    ps = ParameterSet(path=path, title=title, notes=str(data.get("notes", "")))
+    if not any(t in data for t in MODEL_TABLES):
+        raise ParamError(f"{path}: needs a [corner] (2-DOF) or [vehicle] (6-DOF) table")
+    for table, model in MODEL_TABLES.items():
+        if table not in data:
+            continue
+        raw = data[table]
+        if not isinstance(raw, dict):
+            raise ParamError(f"{path}: '{table}' must be a table")
+        specs = {p["name"]: p for p in info.model(model)["parameters"]}
+        unknown = sorted(set(raw) - set(specs))
+        if unknown:
+            raise ParamError(f"{path}: unknown key '{table}.{unknown[0]}' (parameters of {model}: {', '.join(specs)})")
+        missing = [n for n in specs if n not in raw]
+        if missing:
+            raise ParamError(f"{path}: missing key '{table}.{missing[0]}' ({specs[missing[0]]['description']}, "
+                             f"{specs[missing[0]]['unit']})")
+        ps.models[table] = {}
+        for name, spec in specs.items():
+            vals, src = _values(path, f"{table}.{name}", raw[name], spec["unit"], spec["sign"])
+            ps.models[table][name] = vals
+            ps.sources[table, name] = src
+    labels = data.get("labels", {})
+    if not isinstance(labels, dict):
+        raise ParamError(f"{path}: 'labels' must be a table")
+    swept = ps.models.get("corner") or ps.models.get("vehicle")
+    for key, vals in labels.items():
+        ref = "m1" if key == "occupants" else key
+        if ref not in swept:
+            raise ParamError(f"{path}: unknown key 'labels.{key}' (label a parameter, or 'occupants' for m1)")
+        n = len(swept[ref])
+        if not isinstance(vals, list) or len(vals) != n:
+            raise ParamError(f"{path}: key 'labels.{key}': must be a list of {n} labels, one per value of {ref}")
+        ps.labels[key] = vals
+    bump = data.get("bump", {})
+    if not isinstance(bump, dict):
+        raise ParamError(f"{path}: 'bump' must be a table")
+    for key, val in bump.items():
+        if key not in BUMP_KEYS:
+            raise ParamError(f"{path}: unknown key 'bump.{key}' (known: {', '.join(BUMP_KEYS)})")
+        unit, sign = BUMP_KEYS[key]
+        ps.bump[key] = _number(f"{path}: key 'bump.{key}'", val, unit, sign)
+    exc = data.get("excitation", {})
+    if not isinstance(exc, dict) or set(exc) - {"omega"}:
+        raise ParamError(f"{path}: key 'excitation': only 'omega' (rad/s) is known")
+    if "omega" in exc:
+        ps.omega, _ = _values(path, "excitation.omega", exc["omega"], "rad/s", "positive")
+    return ps
+
+
+def load(spec: str) -> ParameterSet:
+    """A preset name (see ``preset_names``) or a path to a TOML file."""
+    if spec in preset_names():
+        text = resources.files("twst.presets").joinpath(f"{spec}.toml").read_text(encoding="utf-8")
+        where = f"preset '{spec}'"
+    else:
+        p = Path(spec)
+        if not p.is_file():
+            raise ParamError(f"{spec}: no such file or preset (presets: {', '.join(preset_names())})")
+        try:
+            text = p.read_text(encoding="utf-8")
+        except (OSError, UnicodeDecodeError) as exc:
+            raise ParamError(f"{spec}: cannot read: {exc}") from None
+        where = spec
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise ParamError(f"{where}: not valid TOML: {exc}") from None
+    return parse(data, where)

@@ -1,0 +1,116 @@
+"""Figures, drawn with matplotlib's Agg back end (no screen needed).
+Every axis says its quantity and unit, every figure what it shows."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.ticker  # noqa: E402
+import numpy as np  # noqa: E402
+
+from . import study  # noqa: E402
+
+# (figure number, excitation frequency, wheel mass) as in the paper
+PAPER_FIGURES = ((7, 15.95, 10.3), (8, 15.95, 7.0), (9, 18.18, 10.3), (10, 18.18, 7.0))
+
+
+def _save(fig, path: Path) -> Path:
+    tmp = path.with_name(path.stem + ".tmp.png")
+    fig.savefig(tmp, dpi=110)
+    plt.close(fig)
+    tmp.replace(path)
+    return path
+
+
+def _integer_ticks(ax, sw):
+    if sw.params.labels.get("occupants"):
+        ax.xaxis.set_major_locator(matplotlib.ticker.MaxNLocator(integer=True))
+
+
+def _x_of(rows, sw):
+    if sw.params.labels.get("occupants"):
+        return [r["occupants"] for r in rows], "occupants (besides the driver; Table 1 load order)"
+    return [r["m1_kg"] for r in rows], "rear-corner sprung mass m1 [kg]"
+
+
+def amplitude_vs_occupants(sw: study.Sweep, number: int, omega: float, m2: float, path: Path,
+                           criterion_m: float = 0.15) -> Path:
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    springs = sorted({r["k1_N_m"] for r in sw.rows})
+    for k1 in springs:
+        rows = sorted(sw.select(omega_rad_s=omega, m2_kg=m2, k1_N_m=k1), key=lambda r: r["m1_kg"])
+        if not rows:
+            continue
+        x, xlabel = _x_of(rows, sw)
+        label = f"{rows[0]['k1_label']} = {k1:,.0f} N/m" if rows[0]["k1_label"] else f"{k1:,.0f} N/m"
+        ax.plot(x, [r["body_amplitude_m"] for r in rows], marker="o", label=label)
+    ax.axhline(criterion_m, color="k", ls="--", lw=1, label="0.15 m (half the paper's 0.30 m lift)")
+    _integer_ticks(ax, sw)
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel("body amplitude |X1| [m]")
+    head = f"Figure {number} reproduced" if number else "Sweep"
+    ax.set_title(f"{head}: body amplitude vs occupants, {omega} rad/s, {m2} kg wheel\n"
+                 f"road amplitude H/2 = {sw.road_amplitude:.2f} m; amplitudes not shifted by 0.08 m", fontsize=10)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    return _save(fig, path)
+
+
+def one_cycle(ps, omega, m1, m2, k1, path: Path) -> Path:
+    t, road, body, wheel, lag_b, lag_w = study.cycle(ps, omega, m1, m2, k1)
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    phase = np.degrees(omega * t)
+    ax.plot(phase, road, "k-", label="road, oscillating part -H/2 cos(wt)")
+    ax.plot(phase, body, label=f"body x1 (lags {lag_b:.1f} deg)")
+    ax.plot(phase, wheel, label=f"wheel x2 (lags {lag_w:.1f} deg)")
+    ax.set_xlabel("phase of the excitation wt [deg]")
+    ax.set_ylabel("displacement from equilibrium [m]")
+    ax.set_xlim(0, 360)
+    ax.set_xticks(range(0, 361, 60))
+    ax.set_title(f"Figure 6 reproduced: one steady-state cycle over the bump\n"
+                 f"k1 = {k1:,.0f} N/m, m1 = {m1} kg, m2 = {m2} kg, {omega} rad/s", fontsize=10)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    return _save(fig, path)
+
+
+def tyre_force_ratio(sw: study.Sweep, omega: float, m2: float, path: Path) -> Path:
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    for k1 in sorted({r["k1_N_m"] for r in sw.rows}):
+        rows = sorted(sw.select(omega_rad_s=omega, m2_kg=m2, k1_N_m=k1), key=lambda r: r["m1_kg"])
+        if rows:
+            x, xlabel = _x_of(rows, sw)
+            ax.plot(x, [r["tyre_force_ratio"] for r in rows], marker="s",
+                    label=f"{rows[0]['k1_label'] or ''} {k1:,.0f} N/m".strip())
+    ax.axhline(1.0, color="r", ls="--", lw=1, label="= static wheel load: tyre leaves the road above")
+    _integer_ticks(ax, sw)
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel("dynamic tyre force amplitude / static wheel load [-]")
+    ax.set_ylim(bottom=0)
+    ax.set_title(f"Limit of the linear model: tyre force over the bump\n{omega} rad/s, {m2} kg wheel", fontsize=10)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    return _save(fig, path)
+
+
+def bode(omega, curves, path: Path, title: str, x_label="frequency w [rad/s]") -> Path:
+    """curves: list of (label, complex response array, unit)."""
+    fig, (a1, a2) = plt.subplots(2, 1, figsize=(8, 6.5), sharex=True)
+    for label, h, unit in curves:
+        a1.semilogy(omega, np.abs(h), label=f"{label} [{unit}/m]")
+        a2.plot(omega, -np.degrees(np.unwrap(np.angle(h))), label=label)
+    a1.set_ylabel("|response| per m of road")
+    a2.set_ylabel("phase lag behind road [deg]")
+    a2.set_xlabel(x_label)
+    a1.set_title(title, fontsize=10)
+    for a in (a1, a2):
+        a.grid(alpha=0.3, which="both")
+    a1.legend(fontsize=7)
+    fig.tight_layout()
+    return _save(fig, path)
