@@ -69,17 +69,25 @@ def test_c_compiles_with_strict_flags(tmp_path, std):
     assert r.returncode == 0, r.stderr
 
 
-def test_c_has_no_mutable_globals_and_needs_only_libm(tmp_path):
+LIBM = {"sqrt", "pow", "sin", "cos", "isfinite", "__isfinite"}
+# GCC's ifunc resolver for the AVX2/baseline clones of the laned kernels reads
+# the CPU model from the compiler's own runtime (libgcc), which gcc always links.
+CPU_DISPATCH = {"__cpu_model", "__cpu_indicator_init", "_GLOBAL_OFFSET_TABLE_"}
+
+
+@pytest.mark.parametrize("defines, allowed", [([], LIBM | CPU_DISPATCH), (["-DTWST_NO_TARGET_CLONES"], LIBM)])
+def test_c_has_no_mutable_globals_and_needs_only_libm(tmp_path, defines, allowed):
     cc = shutil.which("cc") or shutil.which("gcc")
     obj = tmp_path / "twst.o"
-    subprocess.run([cc, "-std=c99", "-O2", "-c", str(GENERATED / "c" / "twst.c"), "-o", str(obj)], check=True)
+    subprocess.run([cc, "-std=c99", "-O2", *defines, "-c", str(GENERATED / "c" / "twst.c"), "-o", str(obj)],
+                   check=True)
     symbols = subprocess.run(["nm", str(obj)], capture_output=True, text=True, check=True).stdout.split("\n")
     kinds = {line.split()[-2] for line in symbols if len(line.split()) >= 2}
     assert not kinds & {"D", "d", "B", "b", "C"}, "writable data or bss in the generated object"
     undefined = {line.split()[-1] for line in symbols if line.split()[-2:-1] == ["U"]}
-    assert undefined <= {"sqrt", "isfinite", "__isfinite", "pow", "sin", "cos"}, undefined
+    assert undefined <= allowed, undefined - allowed
     text = (GENERATED / "c" / "twst.c").read_text(encoding="utf-8")
-    assert "malloc" not in text and "static double" not in text.replace("static double twst", "")
+    assert "malloc" not in text and "static double" not in text
 
 
 def test_header_offers_the_documented_api():
