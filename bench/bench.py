@@ -24,10 +24,13 @@ P6 = np.array([180.0, 9.0, 40.0, 120.0, 30000.0, 40000.0, 200000.0, 1500.0, 1800
 
 
 def best_of(fns, repeats=7):
-    """Time each callable `repeats` times, interleaved; return the best time of each."""
+    """Time each callable `repeats` times, interleaved; return the best time of
+    each.  Each timing follows one untimed call of the same function, so that
+    every contender starts with its own data in cache, not its rival's."""
     best = [float("inf")] * len(fns)
     for _ in range(repeats):
         for i, f in enumerate(fns):
+            f()
             t0 = time.perf_counter()
             f()
             best[i] = min(best[i], time.perf_counter() - t0)

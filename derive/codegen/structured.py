@@ -112,22 +112,6 @@ def _block_inverse(P: Program, blk: list, S: dict) -> dict:
     raise NotImplementedError(f"closed-form inverse of a {len(blk)}x{len(blk)} block")
 
 
-def solve(P: Program, f: Factorization, rhs: dict) -> dict:
-    """x = Z^-1 rhs for one right-hand side given as {index: Cx}."""
-    reduced = {}
-    for b in f.body:
-        terms = [(f.T[b, w], rhs[w]) for w in f.wheels if (b, w) in f.T and w in rhs]
-        reduced[b] = P.sub(rhs.get(b, ZERO), P.dot(terms))
-    x = {}
-    for blk in f.blocks:
-        for a in blk:
-            x[a] = P.dot([(f.S_inv[a, b], reduced[b]) for b in blk])
-    for w in f.wheels:
-        coupling = P.dot([(f.Z[w, b], x[b]) for b in f.body if (w, b) in f.Z])
-        x[w] = P.mul(f.inv_wheel[w], P.sub(rhs.get(w, ZERO), coupling))
-    return x
-
-
 def road_matrix(P: Program, d: Derived) -> dict:
     """B(jw) = B + jw Bd, nonzero entries."""
     out = {}
@@ -149,15 +133,26 @@ def _project(P: Program, rows, cols, n_in, feedthrough=True):
     return out
 
 
+def response(P: Program, d: Derived):
+    """H = U B(jw) with U = Z^-1 from the factorization: B has one nonzero per
+    tyre, so each response column is a scaled column of U (cheaper than a
+    solve per road input, and U is symmetric)."""
+    f = factorize(P, d)
+    U = inverse(P, f)
+    Bw = road_matrix(P, d)
+    H = {(i, k): P.dot([(U[i, j], Bw[j, k]) for j in range(f.n) if (j, k) in Bw])
+         for i in range(f.n) for k in range(d.B.shape[1])}
+    return f, U, H
+
+
 def frf(d: Derived, outputs):
     """Program for the response of each output (rows (c, d), see
     ``derivation.outputs``) to each road input: a list over outputs of lists
     over inputs of Cx."""
     P = Program("t")
-    f = factorize(P, d)
-    Bw = road_matrix(P, d)
+    f, _, H = response(P, d)
     n_in = d.B.shape[1]
-    cols = [solve(P, f, {i: Bw[i, k] for i in range(f.n) if (i, k) in Bw}) for k in range(n_in)]
+    cols = [{i: H[i, k] for i in range(f.n)} for k in range(n_in)]
     return P, _project(P, outputs, cols, n_in)
 
 
@@ -191,11 +186,8 @@ def frf_sensitivity(d: Derived, outputs):
         if any(sp.sympify(x).free_symbols for x in tuple(c) + tuple(dd)):
             raise ValueError("frf_sensitivity: output rows must not depend on parameters")
     P = Program("t")
-    f = factorize(P, d)
-    U = inverse(P, f)
+    f, U, H = response(P, d)
     n, n_in = f.n, d.B.shape[1]
-    Bw = road_matrix(P, d)
-    H = {(i, k): P.dot([(U[i, j], Bw[j, k]) for j in range(n) if (j, k) in Bw]) for i in range(n) for k in range(n_in)}
     els = elements(d.model)
     _check_element_form(d, els)
 
@@ -217,11 +209,10 @@ def frf_sensitivity(d: Derived, outputs):
             outer_cache[key] = [[P.mul(col[i], row[k]) for k in range(n_in)] for i in range(n)]
         return outer_cache[key]
 
-    result = {}
+    # every term of dH/dp is factor * (column vector) x (row vector)
+    groups_of = {}
     for p in d.model.p:
-        # every term of dH/dp is factor * (column vector) x (row vector); terms
-        # that share a row are summed on the column first, one outer product each
-        groups = {}
+        groups = groups_of[p] = {}
 
         def term(row_key, row, col_key, col, factor: Cx):
             groups.setdefault(row_key, (row, []))[1].append((col_key, col, factor))
@@ -243,10 +234,19 @@ def frf_sensitivity(d: Derived, outputs):
                 if dm != 0:
                     term(("H", j), [H[j, k] for k in range(n_in)], ("U", i), [U[a, i] for a in range(n)],
                          Cx(omega ** 2 * dm, sp.Integer(0)))
+    # an outer product that several parameters share (a strut's k and c) is
+    # formed once and scaled; otherwise the factor goes on the short column first
+    uses = {}
+    for groups in groups_of.values():
+        for row_key, (_, cols) in groups.items():
+            if len(cols) == 1:
+                uses[cols[0][0], row_key] = uses.get((cols[0][0], row_key), 0) + 1
 
+    result = {}
+    for p, groups in groups_of.items():
         acc = [[[] for _ in range(n_in)] for _ in range(n)]
         for row_key, (row, cols) in groups.items():
-            if len(cols) == 1:
+            if len(cols) == 1 and uses[cols[0][0], row_key] > 1:
                 col_key, col, factor = cols[0]
                 mat = outer((col_key, row_key), col, row)
                 for i in range(n):

@@ -1,20 +1,20 @@
 /*
  * generated — do not edit.  Written by `make derive` (python -m derive generate)
- * from template c/twst.h.jinja; source hash 791f3dfb07689a5e
+ * from template c/twst.h.jinja; source hash fbfda6a4526d979a
  * (SHA-256 of derive/ and the pinned generator versions).
  * Operation counts per kernel, before CSE (every temporary expanded) -> after CSE (as emitted):
  *   twst6_mck                  81 ->     56
  *   twst6_mck_dp               46 ->     51
  *   twst6_ss                  220 ->    132
- *   twst6_frf             4082063 ->    513
- *   twst6_frf_out        12557172 ->    602
- *   twst6_frf_dp        289548487 ->   3040
+ *   twst6_frf             2200959 ->    459
+ *   twst6_frf_out         6913812 ->    540
+ *   twst6_frf_dp        258984285 ->   2873
  *   twst2_mck                   5 ->      5
  *   twst2_mck_dp                0 ->      4
  *   twst2_ss                   27 ->     17
- *   twst2_frf               11804 ->     65
- *   twst2_frf_out           16548 ->     70
- *   twst2_frf_dp           186328 ->    161
+ *   twst2_frf                7314 ->     63
+ *   twst2_frf_out            9815 ->     68
+ *   twst2_frf_dp           186364 ->    153
  *   twst2_tf                   18 ->     14
  *   twst2_ratios              432 ->    180
 
@@ -44,7 +44,7 @@
 extern "C" {
 #endif
 
-#define TWST_SOURCE_HASH "791f3dfb07689a5e"
+#define TWST_SOURCE_HASH "fbfda6a4526d979a"
 
 /* ---- error codes ------------------------------------------------------ */
 #define TWST_OK                  0  /* success */
