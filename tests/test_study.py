@@ -207,6 +207,8 @@ def test_frf_csv_and_plot(tmp_path):
     (("frf", "--omega", "5:1:5", "--csv", "o.csv"), "malformed range '5:1:5'"),
     (("frf", "--params", "rickshaw", "--model", "twst6", "--input", "y9", "--plot", "o.png"), "unknown road input"),
     (("report", "--params", "bad.toml", "--out", "o"), "must be positive"),
+    (("sweep", "--bogus"), "unrecognized arguments: --bogus"),
+    (("frf", "--model", "twst9"), "invalid choice: 'twst9'"),
 ])
 def test_bad_input_exits_2_with_one_line_and_writes_nothing(tmp_path, args, message):
     (tmp_path / "bad.toml").write_text(GOOD.replace("m1 = 150.0", "m1 = -1.0"))

@@ -52,8 +52,15 @@ def cmd_check(args) -> int:
 
 # ------------------------------------------------------------------ main
 
+class _Parser(argparse.ArgumentParser):
+    """argparse, but a usage error is one line (and exit status 2)."""
+
+    def error(self, message):
+        self.exit(2, f"{self.prog}: {message} (see {self.prog} --help)\n")
+
+
 def build_parser() -> argparse.ArgumentParser:
-    ap = argparse.ArgumentParser(prog="twst", description="Vibration and stability of the three-wheeled "
+    ap = _Parser(prog="twst", description="Vibration and stability of the three-wheeled "
                                  "scooter taxi: the paper's equations checked, its results reproduced.")
     sub = ap.add_subparsers(dest="command", metavar="COMMAND", required=True)
     c = sub.add_parser("check", help="verify the derived equations against the paper's eqs. (1)-(31)")
@@ -70,8 +77,8 @@ def main(argv=None) -> int:
     parser = build_parser()
     try:
         args = parser.parse_args(argv)
-    except SystemExit as exc:  # argparse already printed its one-line usage error
-        return 2 if exc.code else 0
+    except SystemExit as exc:  # --help (0) or a usage error already printed as one line (2)
+        return exc.code if isinstance(exc.code, int) else 2
     try:
         return args.func(args)
     except UsageError as exc:

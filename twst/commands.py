@@ -23,6 +23,22 @@ def _load(spec):
         raise UsageError(str(exc)) from None
 
 
+def _sweep(ps) -> study.Sweep:
+    try:
+        return study.sweep(ps)
+    except (params.ParamError, TwstError) as exc:
+        raise UsageError(str(exc)) from None
+
+
+def _targets(file_args=(), dir_args=()):
+    """Check output names before any work, so that a bad one costs nothing."""
+    try:
+        return ([files.check_file_target(a) if a else None for a in file_args]
+                + [files.check_dir_target(a) if a else None for a in dir_args])
+    except files.OutputError as exc:
+        raise UsageError(str(exc)) from None
+
+
 def parse_range(text: str, what: str):
     """START:STOP:N -> N evenly spaced values from START to STOP."""
     parts = text.split(":")
@@ -71,16 +87,9 @@ def sweep_figures(sw: study.Sweep, out_dir) -> list:
 
 
 def cmd_sweep(args) -> int:
-    try:
-        csv_path = files.check_file_target(args.csv) if args.csv else None
-        plot_dir = files.check_dir_target(args.plot) if args.plot else None
-    except files.OutputError as exc:
-        raise UsageError(str(exc)) from None
+    csv_path, plot_dir = _targets([args.csv], [args.plot])
     ps = _load(args.params)
-    try:
-        sw = study.sweep(ps)
-    except (params.ParamError, TwstError) as exc:
-        raise UsageError(str(exc)) from None
+    sw = _sweep(ps)
     print(f"{ps.title}: {len(sw.rows)} points, road amplitude H/2 = {sw.road_amplitude:.3f} m")
     print("phase: lag of the response behind the road displacement, degrees, positive = lags")
     print(f"{'omega':>7} {'m2':>5} {'k1':>7} {'m1':>6} {'body':>7} {'wheel':>7} {'rel.':>7} {'lag_b':>6} "
@@ -105,11 +114,7 @@ def cmd_sweep(args) -> int:
 # ------------------------------------------------------------------ frf
 
 def cmd_frf(args) -> int:
-    try:
-        csv_path = files.check_file_target(args.csv) if args.csv else None
-        plot_path = files.check_file_target(args.plot) if args.plot else None
-    except files.OutputError as exc:
-        raise UsageError(str(exc)) from None
+    csv_path, plot_path = _targets([args.csv, args.plot])
     if plot_path and plot_path.suffix.lower() != ".png":
         raise UsageError(f"--plot {args.plot}: expected a .png file name")
     ps = _load(args.params)
@@ -180,6 +185,11 @@ def cmd_frf(args) -> int:
 
 # ------------------------------------------------------------------ report and summary
 
+# used for the rollover claim when the parameters have no 6-DOF vehicle: the
+# rear track of the rickshaw preset (Bajaj RE class, 1.15 m)
+TYPICAL_REAR_TRACK_M = 1.15
+
+
 def _track(ps) -> float | None:
     if "vehicle" in ps.models and len(ps.models["vehicle"]["b"]) == 1:
         return 2 * ps.models["vehicle"]["b"][0]
@@ -187,19 +197,13 @@ def _track(ps) -> float | None:
 
 
 def cmd_report(args) -> int:
-    try:
-        out_dir = files.check_dir_target(args.out)
-    except files.OutputError as exc:
-        raise UsageError(str(exc)) from None
+    (out_dir,) = _targets(dir_args=[args.out])
     ps = _load(args.params)
     from . import report
-    try:
-        sw = study.sweep(ps)
-        cl = claims.evaluate(sw, _track(ps) or 1.15)
-        with files.staged_dir(out_dir) as stage:
-            report.write(stage, ps, sw, cl)
-    except (params.ParamError, TwstError) as exc:
-        raise UsageError(str(exc)) from None
+    sw = _sweep(ps)
+    cl = claims.evaluate(sw, _track(ps) or TYPICAL_REAR_TRACK_M)
+    with files.staged_dir(out_dir) as stage:
+        report.write(stage, ps, sw, cl)
     print(f"wrote {out_dir / 'index.html'}")
     return 0
 
@@ -219,11 +223,8 @@ def summary_lines(ps, sw, cl) -> list:
 
 def cmd_summary(args) -> int:
     ps = _load(args.params)
-    try:
-        sw = study.sweep(ps)
-    except (params.ParamError, TwstError) as exc:
-        raise UsageError(str(exc)) from None
-    print("\n".join(summary_lines(ps, sw, claims.evaluate(sw, _track(ps) or 1.15))))
+    sw = _sweep(ps)
+    print("\n".join(summary_lines(ps, sw, claims.evaluate(sw, _track(ps) or TYPICAL_REAR_TRACK_M))))
     return 0
 
 

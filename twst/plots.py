@@ -17,6 +17,15 @@ from . import study  # noqa: E402
 PAPER_FIGURES = ((7, 15.95, 10.3), (8, 15.95, 7.0), (9, 18.18, 10.3), (10, 18.18, 7.0))
 
 
+def _finish(fig, axes, path: Path) -> Path:
+    """Grid, legend, layout, and an atomic save."""
+    for ax in np.atleast_1d(axes):
+        ax.grid(alpha=0.3, which="both")
+    np.atleast_1d(axes)[0].legend(fontsize=8)
+    fig.tight_layout()
+    return _save(fig, path)
+
+
 def _save(fig, path: Path) -> Path:
     tmp = path.with_name(path.stem + ".tmp.png")
     fig.savefig(tmp, dpi=110)
@@ -54,10 +63,7 @@ def amplitude_vs_occupants(sw: study.Sweep, number: int, omega: float, m2: float
     head = f"Figure {number} reproduced" if number else "Sweep"
     ax.set_title(f"{head}: body amplitude vs occupants, {omega} rad/s, {m2} kg wheel\n"
                  f"road amplitude H/2 = {sw.road_amplitude:.2f} m; amplitudes not shifted by 0.08 m", fontsize=10)
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    return _save(fig, path)
+    return _finish(fig, ax, path)
 
 
 def one_cycle(ps, omega, m1, m2, k1, path: Path) -> Path:
@@ -73,10 +79,7 @@ def one_cycle(ps, omega, m1, m2, k1, path: Path) -> Path:
     ax.set_xticks(range(0, 361, 60))
     ax.set_title(f"Figure 6 reproduced: one steady-state cycle over the bump\n"
                  f"k1 = {k1:,.0f} N/m, m1 = {m1} kg, m2 = {m2} kg, {omega} rad/s", fontsize=10)
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    return _save(fig, path)
+    return _finish(fig, ax, path)
 
 
 def tyre_force_ratio(sw: study.Sweep, omega: float, m2: float, path: Path) -> Path:
@@ -93,10 +96,7 @@ def tyre_force_ratio(sw: study.Sweep, omega: float, m2: float, path: Path) -> Pa
     ax.set_ylabel("dynamic tyre force amplitude / static wheel load [-]")
     ax.set_ylim(bottom=0)
     ax.set_title(f"Limit of the linear model: tyre force over the bump\n{omega} rad/s, {m2} kg wheel", fontsize=10)
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    return _save(fig, path)
+    return _finish(fig, ax, path)
 
 
 def bode(omega, curves, path: Path, title: str, x_label="frequency w [rad/s]") -> Path:
@@ -109,8 +109,4 @@ def bode(omega, curves, path: Path, title: str, x_label="frequency w [rad/s]") -
     a2.set_ylabel("phase lag behind road [deg]")
     a2.set_xlabel(x_label)
     a1.set_title(title, fontsize=10)
-    for a in (a1, a2):
-        a.grid(alpha=0.3, which="both")
-    a1.legend(fontsize=7)
-    fig.tight_layout()
-    return _save(fig, path)
+    return _finish(fig, (a1, a2), path)
