@@ -27,6 +27,7 @@ from ..derivation.transfer import omega as tf_omega
 from ..derivation.transfer import two_dof_transfer
 from ..model import road, twst2
 from . import transcription as tr
+from .notation import latex
 
 EXPECTED = {
     **{str(n): "confirmed" for n in range(1, 10)},
@@ -95,7 +96,7 @@ def _six_dof(eq):
     detail = (f"Lagrange's equation for {coord.name} ({coord.description}) from T, V, D of the model data: "
               f"simplify(derived - printed) {'= 0' if status == 'confirmed' else '!= 0'}."
               + _repairs_note(eq))
-    return status, detail, sp.latex(sp.Eq(sp.collect(derived, d.model.p), 0))
+    return status, detail, latex(sp.Eq(sp.collect(derived, d.model.p), 0), d.model)
 
 
 # ------------------------------------------------------------------ 2-DOF, eqs. (7)-(9)
@@ -118,7 +119,7 @@ def _two_dof(eq):
     if eq.id == "8":
         detail += (" Agrees once F sin wt is read as k2 x3, as the text after eq. (8) says. Note that eq. (13) then "
                    "makes the forcing k2 X3 cos(wt), a cosine: the sine here only fixes a different phase origin.")
-    return ("confirmed" if ok else "mismatch"), detail, sp.latex(sp.Eq(derived, 0))
+    return ("confirmed" if ok else "mismatch"), detail, latex(sp.Eq(derived, 0), d.model)
 
 
 @check(9)
@@ -135,7 +136,7 @@ def _matrix_form(eq):
     status = "confirmed" if ok and same else "mismatch"
     return status, ("M, C and K read from the printed matrix product equal the derived ones; "
                     "the right side is eq. (8)'s forcing."), \
-        rf"M = {sp.latex(d.M)},\; C = {sp.latex(d.C)},\; K = {sp.latex(d.K)}"
+        rf"M = {latex(d.M, d.model)},\; C = {latex(d.C, d.model)},\; K = {latex(d.K, d.model)}"
 
 
 # ------------------------------------------------------------------ the bump, eqs. (10)-(13)
@@ -281,7 +282,7 @@ def _w(eq):
     return ("confirmed" if ok else "mismatch",
             f"The {part} part of det(K - w^2 M + j w C)/(k1 k2) of the derived 2-DOF model, written with "
             "(17)-(22): the common denominator of all three transfer functions.",
-            sp.latex(target))
+            latex(target, derive("twst2").model))
 
 
 _AMPLITUDE = {"25": ("x1", "mu", "body"), "26": ("x2", "tau", "wheel"), "27": ("x1 - x2", "eta", "body relative to wheel")}
@@ -296,7 +297,7 @@ def _amplitude(eq):
     return ("confirmed" if ok else "mismatch",
             f"{name}^2 = |X/X3|^2 of the {what}, from the derived transfer function "
             f"{sp.sstr(tf.num)} / det Z(s), at s = j w.",
-            rf"\left|\frac{{{sp.latex(tf.num)}}}{{\Delta(s)}}\right|^2_{{s=j\omega}}")
+            rf"\left|\frac{{{latex(tf.num, twst2.MODEL)}}}{{\Delta(s)}}\right|^2_{{s=j\omega}}")
 
 
 # ------------------------------------------------------------------ solutions, eqs. (28)-(31)

@@ -7,6 +7,7 @@ import sympy as sp
 from ..derivation.lagrange import derive
 from ..model.twst2 import RENAMING
 from .checks import Verdict
+from .notation import latex
 
 STATUSES = ("confirmed", "erratum", "definition", "not-checkable")
 
@@ -35,9 +36,9 @@ def dumps(verdicts) -> str:
 def _matrix_section(name) -> list:
     d = derive(name)
     out = [f"### {d.model.title}", "",
-           "Coordinates: " + ", ".join(f"${c.latex}$ ({c.description})" for c in d.model.coordinates) + ".", "",
-           "$$M = " + sp.latex(d.M) + "$$", "", "$$C = " + sp.latex(d.C) + "$$", "",
-           "$$K = " + sp.latex(d.K) + "$$", "", "$$B = " + sp.latex(d.B) + "$$", ""]
+           "Coordinates: " + ", ".join(f"${c.latex}$ ({c.description})" for c in d.model.coordinates) + ".", ""]
+    for label, A in (("M", d.M), ("C", d.C), ("K", d.K), ("B", d.B)):
+        out += [f"$${label} = {latex(A, d.model)}$$", ""]
     return out
 
 

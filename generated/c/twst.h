@@ -1,6 +1,6 @@
 /*
  * generated — do not edit.  Written by `make derive` (python -m derive generate)
- * from template c/twst.h.jinja; source hash fbfda6a4526d979a
+ * from template c/twst.h.jinja; source hash bbedbe040b5defe6
  * (SHA-256 of derive/ and the pinned generator versions).
  * Operation counts per kernel, before CSE (every temporary expanded) -> after CSE (as emitted):
  *   twst6_mck                  81 ->     56
@@ -44,7 +44,7 @@
 extern "C" {
 #endif
 
-#define TWST_SOURCE_HASH "fbfda6a4526d979a"
+#define TWST_SOURCE_HASH "bbedbe040b5defe6"
 
 /* ---- error codes ------------------------------------------------------ */
 #define TWST_OK                  0  /* success */
