@@ -62,7 +62,8 @@ def limits_rows(sw) -> list:
 
 def write(out: Path, ps, sw, claims) -> None:
     from .commands import sweep_figures, summary_lines
-    figs = [p.name for p in sweep_figures(sw, out)]
+    figs = sorted((p.name for p in sweep_figures(sw, out)),
+                  key=lambda n: (int(n[3:-4]) if n.startswith("fig") and n[3:-4].isdigit() else 99, n))
     heavy = max(r["m1_kg"] for r in sw.rows)
     ke = max(r["k1_N_m"] for r in sw.rows)
     m2 = max(r["m2_kg"] for r in sw.rows)
