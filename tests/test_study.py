@@ -218,3 +218,11 @@ def test_bad_input_exits_2_with_one_line_and_writes_nothing(tmp_path, args, mess
     assert len(r.stderr.strip().splitlines()) == 1
     leftovers = {p.name for p in tmp_path.iterdir()} - {"bad.toml"}
     assert not leftovers, leftovers
+
+
+def test_claims_that_need_the_paper_grid_are_not_checkable_elsewhere():
+    sw = study.sweep(params.load("rickshaw"))
+    by_id = {c.id: c for c in claims.evaluate(sw, 1.15)}
+    for cid in ("resonance", "wheel_mass", "worse_1595"):
+        assert by_id[cid].verdict == "not checkable" and by_id[cid].detail
+    assert len(sw.rows) == 1 and sw.rows[0]["tyre_leaves_road"]

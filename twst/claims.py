@@ -29,6 +29,16 @@ def _fmt(x, unit="m", digits=3):
     return f"{x:.{digits}f} {unit}"
 
 
+def _spring(r) -> str:
+    return r["k1_label"] or f"{r['k1_N_m']:,.0f} N/m"
+
+
+def _case(r, wheel=False) -> str:
+    """A grid point in words: spring, load, (wheel,) frequency."""
+    return (f"{_spring(r)}, {r['m1_kg']:g} kg" + (f", {r['m2_kg']:g} kg wheel" if wheel else "")
+            + f", {r['omega_rad_s']:.2f} rad/s")
+
+
 def peak_frequency(p, lo=1.0, hi=60.0, n=5901) -> float:
     """Frequency [rad/s] of the body's amplitude peak, from the compiled ratios on a fine grid."""
     w = np.linspace(lo, hi, n)
@@ -46,45 +56,52 @@ def evaluate(sw: Sweep, track_m: float | None = None) -> list:
     loads = _grid_values(sw, "m1_kg")
     wheels = _grid_values(sw, "m2_kg")
     k2, c = rows[0]["k2_N_m"], rows[0]["c_N_s_m"]
-    ke = max(springs)
-    heavy = loads[-2:]  # '3 or 4 occupants': the two heaviest loads
+    ke = 68600.0
+    occupants = {r["m1_kg"]: r["occupants"] for r in rows if r["occupants"] != ""}
+    heavy = [m for m in loads if occupants.get(m) in (3, 4)] or loads[-2:]  # '3 or 4 occupants'
 
     # 1. resonance near 15.95 rad/s with ke and 3-4 occupants
-    peaks = [(m1, m2, peak_frequency([m1, m2, ke, k2, c])) for m1 in heavy for m2 in wheels]
-    lo, hi = min(p[2] for p in peaks), max(p[2] for p in peaks)
-    near = all(abs(p[2] - 15.95) / 15.95 <= 0.10 for p in peaks)
-    claims.append(Claim(
-        "resonance", f"Resonance near 15.95 rad/s with a {ke:,.0f} N/m spring and 3-4 occupants",
-        f"body amplitude peaks at {lo:.2f}-{hi:.2f} rad/s for m1 = {heavy[0]}-{heavy[1]} kg",
-        "reproduced" if near else "not reproduced",
-        f"Peak of |X1/X3| on a 0.01 rad/s grid, both wheel masses; verdict: within 10% of 15.95 rad/s. "
-        f"15.95 rad/s is this bump at {15.95 * 4.8 / (2 * math.pi) * 3.6:.1f} km/h."))
+    claim = "Resonance near 15.95 rad/s with a 68,600 N/m spring and 3-4 occupants"
+    if ke not in springs:
+        claims.append(Claim("resonance", claim, "-", "not checkable", "the parameters have no 68,600 N/m spring"))
+    else:
+        peaks = [(m1, m2, peak_frequency([m1, m2, ke, k2, c])) for m1 in heavy for m2 in wheels]
+        lo, hi = min(p[2] for p in peaks), max(p[2] for p in peaks)
+        near = all(abs(p[2] - 15.95) / 15.95 <= 0.10 for p in peaks)
+        claims.append(Claim(
+            "resonance", claim,
+            f"body amplitude peaks at {lo:.2f}-{hi:.2f} rad/s for m1 = {', '.join(f'{m:g}' for m in heavy)} kg",
+            "reproduced" if near else "not reproduced",
+            f"Peak of |X1/X3| on a 0.01 rad/s grid, every wheel mass; verdict: within 10% of 15.95 rad/s. "
+            f"15.95 rad/s is this bump at {15.95 * 4.8 / (2 * math.pi) * 3.6:.1f} km/h."))
 
     # 2. 48,000-51,000 N/m safe at both frequencies (the paper's criterion: peak-to-peak body motion vs 0.30 m)
+    claim = "With 48,000-51,000 N/m the vehicle is safe at both excitation frequencies"
     mid = [r for r in rows if 48000 <= r["k1_N_m"] <= 51000]
-    worst_mid = max(mid, key=lambda r: r["body_peak_to_peak_m"])
-    ke_rows = [r for r in rows if r["k1_N_m"] == ke and r["m1_kg"] in heavy and np.isclose(r["omega_rad_s"], 15.95)]
-    ke_worst = max(ke_rows, key=lambda r: r["body_peak_to_peak_m"]) if ke_rows else None
-    safe = worst_mid["body_peak_to_peak_m"] < CRITERION_LIFT_M
-    lifted = sum(r["tyre_leaves_road"] for r in mid)
-    claims.append(Claim(
-        "safe_springs", "With 48,000-51,000 N/m the vehicle is safe at both excitation frequencies",
-        f"largest peak-to-peak body motion {_fmt(worst_mid['body_peak_to_peak_m'])} "
-        f"({worst_mid['k1_label'] or worst_mid['k1_N_m']}, {worst_mid['m1_kg']} kg, {worst_mid['omega_rad_s']} rad/s)"
-        + (f"; with {ke:,.0f} N/m and 3-4 occupants at 15.95 rad/s up to {_fmt(ke_worst['body_peak_to_peak_m'])}"
-           if ke_worst else ""),
-        "reproduced" if safe else "not reproduced",
-        f"By the paper's own criterion (twice the body amplitude against the {CRITERION_LIFT_M} m lift). "
-        f"But the dynamic tyre force exceeds the static wheel load at {lifted} of these {len(mid)} points: "
-        "the tyre leaves the road, so neither the linear model nor this criterion holds there."))
+    if not mid:
+        claims.append(Claim("safe_springs", claim, "-", "not checkable", "no spring in 48,000-51,000 N/m"))
+    else:
+        worst_mid = max(mid, key=lambda r: r["body_peak_to_peak_m"])
+        ke_rows = [r for r in rows if r["k1_N_m"] == ke and r["m1_kg"] in heavy
+                   and np.isclose(r["omega_rad_s"], 15.95)]
+        ke_worst = max(ke_rows, key=lambda r: r["body_peak_to_peak_m"]) if ke_rows else None
+        lifted = sum(r["tyre_leaves_road"] for r in mid)
+        claims.append(Claim(
+            "safe_springs", claim,
+            f"largest peak-to-peak body motion {_fmt(worst_mid['body_peak_to_peak_m'])} ({_case(worst_mid)})"
+            + (f"; with {ke:,.0f} N/m and 3-4 occupants at 15.95 rad/s up to "
+               f"{_fmt(ke_worst['body_peak_to_peak_m'])}" if ke_worst else ""),
+            "reproduced" if worst_mid["body_peak_to_peak_m"] < CRITERION_LIFT_M else "not reproduced",
+            f"By the paper's own criterion (twice the body amplitude against the {CRITERION_LIFT_M} m lift). "
+            f"But the dynamic tyre force exceeds the static wheel load at {lifted} of these {len(mid)} points: "
+            "where it does, the tyre leaves the road and neither the linear model nor this criterion holds."))
 
     # 3. maximum body amplitude about 0.15 m
     top = max(rows, key=lambda r: r["body_amplitude_m"])
     rel = top["body_amplitude_m"] / 0.15 - 1
     claims.append(Claim(
         "max_amplitude", "Maximum body amplitude about 0.15 m (Figures 7-10)",
-        f"{_fmt(top['body_amplitude_m'])} at {top['k1_label'] or top['k1_N_m']}, {top['m1_kg']} kg, "
-        f"{top['m2_kg']} kg wheel, {top['omega_rad_s']} rad/s",
+        f"{_fmt(top['body_amplitude_m'])} at {_case(top, wheel=True)}",
         "reproduced" if abs(rel) <= 0.10 else "not reproduced",
         f"{rel:+.0%} against 0.15 m (verdict: within 10%). Likely cause: the figures were 'reduced by 0.08 m "
         "for plot clarity', so 0.15 m is a reading off shifted curves; the amplitudes here are not shifted."))
@@ -94,12 +111,15 @@ def evaluate(sw: Sweep, track_m: float | None = None) -> list:
     for r in rows:
         by_key.setdefault((r["omega_rad_s"], r["k1_N_m"], r["m1_kg"]), {})[r["m2_kg"]] = r["body_amplitude_m"]
     changes = [abs(v[max(v)] / v[min(v)] - 1) for v in by_key.values() if len(v) == 2]
-    worst_change = max(changes) if changes else float("nan")
-    claims.append(Claim(
-        "wheel_mass", "Changing the wheel mass (7 vs 10.3 kg) has no significant effect on the body amplitude",
-        f"largest change of body amplitude {worst_change:.1%} over the grid",
-        "reproduced" if worst_change <= 0.05 else "not reproduced" if changes else "not checkable",
-        "Verdict: below 5% everywhere counts as no significant effect."))
+    claim = "Changing the wheel mass (7 vs 10.3 kg) has no significant effect on the body amplitude"
+    if changes:
+        worst_change = max(changes)
+        claims.append(Claim(
+            "wheel_mass", claim, f"largest change of body amplitude {worst_change:.1%} over the grid",
+            "reproduced" if worst_change <= 0.05 else "not reproduced",
+            "Verdict: below 5% everywhere counts as no significant effect."))
+    else:
+        claims.append(Claim("wheel_mass", claim, "-", "not checkable", "the parameters have one wheel mass"))
 
     # 5. Figure 6 phase lags: body 64 deg, wheel 43.71 deg
     true_match = [r for r in rows if abs(r["body_phase_deg"] - 64) <= 1 and abs(r["wheel_phase_deg"] - 43.71) <= 1]
@@ -117,9 +137,8 @@ def evaluate(sw: Sweep, track_m: float | None = None) -> list:
               f"{max(wheel_lags):.1f} deg at most. ")
     if best:
         err, a, b, r = best
-        detail += (f"Likely cause (closest match on the grid): eq. (29)'s acos(X3/X1), which is not a phase (see eq. (29) erratum): at "
-                   f"{r['k1_label'] or r['k1_N_m']}, {r['m1_kg']} kg, {r['m2_kg']} kg wheel, {r['omega_rad_s']} rad/s "
-                   f"it gives {a:.1f} deg (body) and {b:.2f} deg (wheel), where the true lags are "
+        detail += (f"Likely cause (closest match on the grid): eq. (29)'s acos(X3/X1), which is not a phase (see eq. "
+                   f"(29) erratum): at {_case(r, wheel=True)} it gives {a:.1f} deg (body) and {b:.2f} deg (wheel), where the true lags are "
                    f"{r['body_phase_deg']:.1f} and {r['wheel_phase_deg']:.1f} deg.")
     claims.append(Claim(
         "phase_lags", "Figure 6: the body lags the road by about 64 deg and the wheel by 43.71 deg",
@@ -130,11 +149,15 @@ def evaluate(sw: Sweep, track_m: float | None = None) -> list:
     # 6. 15.95 rad/s worse than 18.18 rad/s for ke
     at = {w: max((r["body_amplitude_m"] for r in rows if r["k1_N_m"] == ke and np.isclose(r["omega_rad_s"], w)),
                  default=float("nan")) for w in (15.95, 18.18)}
+    claim = f"With {ke:,.0f} N/m the 15.95 rad/s bump profile is worse than 18.18 rad/s"
     if all(math.isfinite(v) for v in at.values()):
         claims.append(Claim(
-            "worse_1595", f"With {ke:,.0f} N/m the 15.95 rad/s bump profile is worse than 18.18 rad/s",
+            "worse_1595", claim,
             f"largest body amplitude {_fmt(at[15.95])} at 15.95 rad/s, {_fmt(at[18.18])} at 18.18 rad/s",
             "reproduced" if at[15.95] > at[18.18] else "not reproduced", "Largest over loads and wheel masses."))
+    else:
+        claims.append(Claim("worse_1595", claim, "-", "not checkable",
+                            "the parameters lack the 68,600 N/m spring or one of the two frequencies"))
 
     # 7. 28 deg roll = 0.30 m lift of one rear wheel
     need_track = CRITERION_LIFT_M / math.sin(math.radians(CRITERION_ROLL_DEG))
