@@ -1,2 +1,2 @@
-# generated — do not edit. Written by `make derive` (python -m derive generate); source hash bbedbe040b5defe6.
+# generated — do not edit. Written by `make derive` (python -m derive generate); source hash c33d804cff063303.
 """Generated data of twst, installed as twst._generated."""

@@ -25,7 +25,6 @@ class Cx:
 
 
 ZERO = Cx(sp.Integer(0), sp.Integer(0))
-ONE = Cx(sp.Integer(1), sp.Integer(0))
 
 
 def _is_trivial(expr) -> bool:

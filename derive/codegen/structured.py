@@ -25,7 +25,7 @@ import sympy as sp
 
 from ..derivation.energies import elements
 from ..derivation.lagrange import Derived
-from .program import ONE, ZERO, Cx, Program
+from .program import ZERO, Cx, Program
 
 omega = sp.Symbol("omega", positive=True)
 
@@ -210,29 +210,29 @@ def frf_sensitivity(d: Derived, outputs):
         return outer_cache[key]
 
     # every term of dH/dp is factor * (column vector) x (row vector)
+    def term(groups, row_key, row, col_key, col, factor: Cx):
+        groups.setdefault(row_key, (row, []))[1].append((col_key, col, factor))
+
     groups_of = {}
     for p in d.model.p:
         groups = groups_of[p] = {}
 
-        def term(row_key, row, col_key, col, factor: Cx):
-            groups.setdefault(row_key, (row, []))[1].append((col_key, col, factor))
-
         for idx, e in enumerate(els):
             dz = Cx(sp.diff(e.stiffness, p), omega * sp.diff(e.damping, p))
             if not dz.is_zero:
-                term(("E", idx), E[idx], ("Y", idx), Y[idx], Cx(-dz.re, -dz.im))
+                term(groups, ("E", idx), E[idx], ("Y", idx), Y[idx], Cx(-dz.re, -dz.im))
             for j, gj in enumerate(e.g):
                 dg = sp.diff(gj, p)
                 if dg == 0:
                     continue
                 factor = P.cx(-zc[idx].re * dg, -zc[idx].im * dg)
-                term(("E", idx), E[idx], ("U", j), [U[i, j] for i in range(n)], factor)
-                term(("H", j), [H[j, k] for k in range(n_in)], ("Y", idx), Y[idx], factor)
+                term(groups, ("E", idx), E[idx], ("U", j), [U[i, j] for i in range(n)], factor)
+                term(groups, ("H", j), [H[j, k] for k in range(n_in)], ("Y", idx), Y[idx], factor)
         for i in range(n):
             for j in range(n):
                 dm = sp.diff(d.M[i, j], p)
                 if dm != 0:
-                    term(("H", j), [H[j, k] for k in range(n_in)], ("U", i), [U[a, i] for a in range(n)],
+                    term(groups, ("H", j), [H[j, k] for k in range(n_in)], ("U", i), [U[a, i] for a in range(n)],
                          Cx(omega ** 2 * dm, sp.Integer(0)))
     # an outer product that several parameters share (a strut's k and c) is
     # formed once and scaled; otherwise the factor goes on the short column first

@@ -13,7 +13,6 @@ not appear in the potential energy.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Optional
 
 import sympy as sp
 

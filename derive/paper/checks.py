@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import cmath
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import sympy as sp
 

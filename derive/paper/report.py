@@ -2,11 +2,9 @@
 JSON of ``twst check --json``, and ``generated/equations.md``."""
 import json
 
-import sympy as sp
 
 from ..derivation.lagrange import derive
 from ..model.twst2 import RENAMING
-from .checks import Verdict
 from .notation import latex
 
 STATUSES = ("confirmed", "erratum", "definition", "not-checkable")
