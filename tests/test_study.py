@@ -181,7 +181,7 @@ def test_sweep_plots_and_report(tmp_path):
     assert r.returncode == 0, r.stderr
     page = (tmp_path / "rep" / "index.html").read_text()
     for text in ("Claims of the paper", "Verification of the paper", "fig6.png", "fig10.png", "not reproduced",
-                 "tyre would leave the road"):
+                 "tyre would leave the road", "one bump, crossed in time", "crossing.png"):
         assert text in page
     for png in (tmp_path / "rep").glob("*.png"):
         assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"

@@ -218,6 +218,16 @@ def summary_lines(ps, sw, cl) -> list:
     for c in cl:
         lines.append(f"{c.verdict:>15}: {c.claim} -- {c.computed}")
     lines.append(f"limits: {claims.liftoff_summary(sw)}: the linear analysis does not hold over this bump")
+    worst = max(sw.rows, key=lambda r: r["body_amplitude_m"])
+    if {"height", "length"} <= set(ps.bump):
+        from . import transient
+        L = ps.bump["length"]
+        v = worst["omega_rad_s"] * L / (2 * np.pi)
+        p = [worst["m1_kg"], worst["m2_kg"], worst["k1_N_m"], worst["k2_N_m"], worst["c_N_s_m"]]
+        c = transient.cross(p, v, ps.bump["height"], L, liftoff=True)
+        lines.append(f"one bump crossed in time at {v * 3.6:.1f} km/h ({worst['k1_N_m']:,.0f} N/m, "
+                     f"{worst['m1_kg']:g} kg): body rises {c.body[0].max():.3f} m, the wheel is off the road for "
+                     f"{c.airborne_time[0]:.2f} s")
     return lines
 
 

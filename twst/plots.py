@@ -110,3 +110,20 @@ def bode(omega, curves, path: Path, title: str, x_label="frequency w [rad/s]") -
     a2.set_xlabel(x_label)
     a1.set_title(title, fontsize=10)
     return _finish(fig, (a1, a2), path)
+
+
+def crossing(c_lin, c_lift, label: str, path: Path) -> Path:
+    """Time histories of one bump crossing, linear tyre against lift-off tyre (first set of each)."""
+    fig, (a1, a2) = plt.subplots(2, 1, figsize=(8, 6.5), sharex=True)
+    a1.plot(c_lin.t, c_lin.road, "k-", label="road under the tyre")
+    a1.plot(c_lin.t, c_lin.body[0], label="body x1, linear tyre")
+    a1.plot(c_lift.t, c_lift.body[0], "--", label="body x1, tyre can leave the road")
+    a1.plot(c_lift.t, c_lift.wheel[0], ":", label="wheel x2, tyre can leave the road")
+    a1.set_ylabel("displacement from equilibrium [m]")
+    a1.set_title(f"One bump crossed in time (beyond the paper's steady state)\n{label}", fontsize=10)
+    a2.plot(c_lin.t, c_lin.tyre_force[0] + c_lin.static_load[0], label="linear tyre (may pull)")
+    a2.plot(c_lift.t, c_lift.tyre_force[0] + c_lift.static_load[0], "--", label="tyre that can leave the road")
+    a2.axhline(0.0, color="r", lw=1, label="zero: tyre off the road below")
+    a2.set_ylabel("total tyre force [N]")
+    a2.set_xlabel("time from the start of the bump [s]")
+    return _finish(fig, (a1, a2), path)

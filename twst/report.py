@@ -60,6 +60,31 @@ def limits_rows(sw) -> list:
     return out
 
 
+def crossing_rows(ps, sw) -> tuple:
+    """Single-bump transients for every spring and load at the heaviest wheel,
+    each frequency's speed: (table rows, linear and lift-off crossings of the headline case)."""
+    from . import transient
+    corner = ps.values("corner")
+    m2 = max(corner["m2"])
+    L, H = ps.bump["length"], ps.bump["height"]
+    sets = [(k1, m1) for k1 in corner["k1"] for m1 in corner["m1"]]
+    p = np.array([[m1, m2, k1, corner["k2"][0], corner["c"][0]] for k1, m1 in sets])
+    rows, headline = [], None
+    for w in sw.omegas:
+        v = w * L / (2 * np.pi)
+        lin = transient.cross(p, v, H, L, liftoff=False)
+        lift = transient.cross(p, v, H, L, liftoff=True)
+        for s, (k1, m1) in enumerate(sets):
+            label = next((r["k1_label"] for r in sw.rows if r["k1_N_m"] == k1), "")
+            rows.append([f"{w:.2f} ({v * 3.6:.1f} km/h)", f"{label} {k1:,.0f}".strip(), m1,
+                         f"{lin.body[s].max():.3f}", f"{lift.body[s].max():.3f}",
+                         f"{lift.body[s].max() - lift.body[s].min():.3f}", f"{lift.airborne_time[s]:.3f}"])
+        if headline is None or abs(w - 15.95) < abs(headline[0] - 15.95):
+            last = len(sets) - 1  # stiffest spring, heaviest load: the paper's worst case
+            headline = (w, lin.pick(last), lift.pick(last), sets[last])
+    return rows, headline
+
+
 def write(out: Path, ps, sw, claims) -> None:
     from .commands import sweep_figures, summary_lines
     figs = sorted((p.name for p in sweep_figures(sw, out)),
@@ -69,6 +94,9 @@ def write(out: Path, ps, sw, claims) -> None:
     m2 = max(r["m2_kg"] for r in sw.rows)
     w6 = min(sw.omegas, key=lambda w: abs(w - 15.95))
     plots.one_cycle(ps, w6, heavy, m2, ke, out / "fig6.png")
+    cross_rows, (w_h, c_lin, c_lift, (k_h, m_h)) = crossing_rows(ps, sw)
+    plots.crossing(c_lin, c_lift, f"k1 = {k_h:,.0f} N/m, m1 = {m_h:g} kg, m2 = {m2:g} kg, "
+                   f"{w_h * ps.bump['length'] / (2 * np.pi) * 3.6:.1f} km/h", out / "crossing.png")
     rec = info.verification()
     parts = [f"<!doctype html><html><head><meta charset='utf-8'><title>twst report: {_e(ps.title)}</title>"
              f"<style>{CSS}</style></head><body>",
@@ -101,6 +129,15 @@ def write(out: Path, ps, sw, claims) -> None:
              "bump: the speeds to avoid.</p>",
              _table(["spring"] + [f"m1 = {m} kg" for m in sorted({r['m1_kg'] for r in sw.rows})],
                     resonance_speeds(sw)),
+             "<h2>Beyond the paper: one bump, crossed in time</h2>",
+             "<p>A speed bump is a single event, not the endless sine the steady state assumes. Here the corner "
+             "rolls onto the bump at constant speed and off again (eq. (10) with its time variable), integrated in "
+             "time from the compiled state space, once with the linear tyre and once with a tyre that can push "
+             "but not pull (total force clipped at zero). Heaviest wheel.</p>",
+             "<img src='crossing.png' alt='bump crossing'>",
+             _table(["omega [rad/s] (speed)", "spring [N/m]", "m1 [kg]", "peak body rise, linear [m]",
+                     "peak body rise, lift-off [m]", "body peak to peak, lift-off [m]", "tyre off the road [s]"],
+                    cross_rows),
              "<h2>Verification of the paper's equations</h2>",
              "<p>From <code>twst check</code> (recorded by <code>make derive</code>): each printed equation parsed "
              "from the paper's LaTeX and compared exactly with the equations derived from the model's energies.</p>",
