@@ -1,2 +1,2 @@
-# generated — do not edit. Written by `make derive` (python -m derive generate); source hash c33d804cff063303.
+# generated — do not edit. Written by `make derive` (python -m derive generate); source hash 92626b36068b09f6.
 """Generated data of twst, installed as twst._generated."""

@@ -33,7 +33,9 @@ ERRORS = (
 # statement a short loop over lanes that compilers vectorize (SSE2/AVX/NEON)
 # and that hides the latency of the divisions.  Bulk calls use it; single
 # points and remainders use the scalar form.
-LANED = ("frf", "frf_out", "ratios")  # frf_dp: its laned form spills registers and runs slower
+# frf_dp stays scalar: its laned form is 1.4x faster in bulk but needs ~19 KB
+# of stack and makes twst.c take six times longer to compile (26 s vs 4 s).
+LANED = ("frf", "frf_out", "ratios")
 LANES = 4
 
 

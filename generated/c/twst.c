@@ -1,6 +1,6 @@
 /*
  * generated — do not edit.  Written by `make derive` (python -m derive generate)
- * from template c/twst.c.jinja; source hash c33d804cff063303
+ * from template c/twst.c.jinja; source hash 92626b36068b09f6
  * (SHA-256 of derive/ and the pinned generator versions).
  * Operation counts per kernel, before CSE (every temporary expanded) -> after CSE (as emitted):
  *   twst6_mck                  81 ->     56
@@ -4496,7 +4496,7 @@ int twst6_frf_dp_n(const double *p, size_t n, const double *omega, double *dre, 
     if (!p || (n > 0 && (!omega || !dre || !dim))) return TWST_ERR_NULL;
     if ((rc = twst6_check_p(p)) != TWST_OK) return rc;
     if ((rc = twst_check_omega(n, omega)) != TWST_OK) return rc;
-    for (i = 0; i < n; ++i)  /* scalar: the laned form of this large kernel spills and is slower */
+    for (i = 0; i < n; ++i)  /* scalar: see LANED in derive/codegen/render.py */
         twst6_frf_dp_kernel(p, omega[i], dre + i * stride, dim + i * stride);
     return TWST_OK;
 }
@@ -5234,7 +5234,7 @@ int twst2_frf_dp_n(const double *p, size_t n, const double *omega, double *dre, 
     if (!p || (n > 0 && (!omega || !dre || !dim))) return TWST_ERR_NULL;
     if ((rc = twst2_check_p(p)) != TWST_OK) return rc;
     if ((rc = twst_check_omega(n, omega)) != TWST_OK) return rc;
-    for (i = 0; i < n; ++i)  /* scalar: the laned form of this large kernel spills and is slower */
+    for (i = 0; i < n; ++i)  /* scalar: see LANED in derive/codegen/render.py */
         twst2_frf_dp_kernel(p, omega[i], dre + i * stride, dim + i * stride);
     return TWST_OK;
 }

@@ -1,6 +1,6 @@
 /*
  * generated — do not edit.  Written by `make derive` (python -m derive generate)
- * from template c/twst_cdef.h.jinja; source hash c33d804cff063303
+ * from template c/twst_cdef.h.jinja; source hash 92626b36068b09f6
  * (SHA-256 of derive/ and the pinned generator versions).
 
  *
