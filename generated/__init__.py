@@ -1,2 +1,2 @@
-# generated — do not edit. Written by `make derive` (python -m derive generate); source hash 92626b36068b09f6.
+# generated — do not edit. Written by `make derive` (python -m derive generate); source hash 576f38c2d5a4a2f1.
 """Generated data of twst, installed as twst._generated."""

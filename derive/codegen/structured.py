@@ -8,7 +8,9 @@ Structure used, all found from the derived matrices, never assumed:
   of Z is a scalar equation, eliminated first (a Schur complement);
 * decoupling: the reduced body matrix S splits into independent blocks by
   the exact zeros of its entries (left-right symmetry separates roll from
-  heave and pitch); each block is inverted in closed form.
+  heave and pitch); each block is inverted in closed form;
+* inputs: B has one nonzero per tyre, so H = U B takes scaled columns of
+  U = Z^-1, which follows from the two steps above without a further solve.
 
 Sensitivities use the element form of the model,
     Z = sum_e z_e g_e g_e^T - w^2 M,   B = sum_e z_e g_e r_e^T,   z_e = k_e + j w c_e,
@@ -36,7 +38,8 @@ def _exact_zero(expr) -> bool:
 
 @dataclass
 class Factorization:
-    """What solving Z x = f needs, named in the program."""
+    """The pieces of Z^-1, named in the program: wheel reciprocals, the
+    wheel-to-body ratios T, and the inverted blocks of the reduced body matrix."""
     n: int
     wheels: list  # wheel coordinate indices
     body: list  # the rest

@@ -1,6 +1,6 @@
 /*
  * generated — do not edit.  Written by `make derive` (python -m derive generate)
- * from template c/twst.h.jinja; source hash 92626b36068b09f6
+ * from template c/twst.h.jinja; source hash 576f38c2d5a4a2f1
  * (SHA-256 of derive/ and the pinned generator versions).
  * Operation counts per kernel, before CSE (every temporary expanded) -> after CSE (as emitted):
  *   twst6_mck                  81 ->     56
@@ -44,7 +44,7 @@
 extern "C" {
 #endif
 
-#define TWST_SOURCE_HASH "92626b36068b09f6"
+#define TWST_SOURCE_HASH "576f38c2d5a4a2f1"
 
 /* ---- error codes ------------------------------------------------------ */
 #define TWST_OK                  0  /* success */

@@ -1,6 +1,6 @@
 /*
  * generated — do not edit.  Written by `make derive` (python -m derive generate)
- * from template c/twst_cdef.h.jinja; source hash 92626b36068b09f6
+ * from template c/twst_cdef.h.jinja; source hash 576f38c2d5a4a2f1
  * (SHA-256 of derive/ and the pinned generator versions).
 
  *
