@@ -6,18 +6,32 @@ import math
 import numpy as np
 
 
+def _plain(x):
+    """A float for a scalar, an array for an array."""
+    x = np.asarray(x, dtype=float)
+    return float(x) if x.ndim == 0 else x
+
+
 def omega_from_speed(speed_m_s, length_m):
     """Excitation frequency [rad/s] of a bump of length L [m] crossed at v [m/s]."""
-    return 2 * math.pi * np.asarray(speed_m_s, dtype=float) / length_m
+    return _plain(2 * math.pi * np.asarray(speed_m_s, dtype=float) / length_m)
 
 
 def speed_from_omega(omega_rad_s, length_m):
     """Speed [m/s] at which a bump of length L [m] excites omega [rad/s]."""
-    return np.asarray(omega_rad_s, dtype=float) * length_m / (2 * math.pi)
+    return _plain(np.asarray(omega_rad_s, dtype=float) * length_m / (2 * math.pi))
 
 
 def kmh(speed_m_s):
-    return np.asarray(speed_m_s) * 3.6
+    return _plain(np.asarray(speed_m_s, dtype=float) * 3.6)
+
+
+def omega_from_kmh(speed_km_h, length_m):
+    return omega_from_speed(np.asarray(speed_km_h, dtype=float) / 3.6, length_m)
+
+
+def kmh_from_omega(omega_rad_s, length_m):
+    return kmh(speed_from_omega(omega_rad_s, length_m))
 
 
 def profile(t, speed_m_s, height_m, length_m):

@@ -9,6 +9,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from . import bump
 from .compiled import TWST2
 from .study import Sweep
 
@@ -56,6 +57,7 @@ def evaluate(sw: Sweep, track_m: float | None = None) -> list:
     loads = _grid_values(sw, "m1_kg")
     wheels = _grid_values(sw, "m2_kg")
     k2, c = rows[0]["k2_N_m"], rows[0]["c_N_s_m"]
+    L = sw.params.bump.get("length")
     ke = 68600.0
     occupants = {r["m1_kg"]: r["occupants"] for r in rows if r["occupants"] != ""}
     heavy = [m for m in loads if occupants.get(m) in (3, 4)] or loads[-2:]  # '3 or 4 occupants'
@@ -72,8 +74,8 @@ def evaluate(sw: Sweep, track_m: float | None = None) -> list:
             "resonance", claim,
             f"body amplitude peaks at {lo:.2f}-{hi:.2f} rad/s for m1 = {', '.join(f'{m:g}' for m in heavy)} kg",
             "reproduced" if near else "not reproduced",
-            f"Peak of |X1/X3| on a 0.01 rad/s grid, every wheel mass; verdict: within 10% of 15.95 rad/s. "
-            f"15.95 rad/s is this bump at {15.95 * 4.8 / (2 * math.pi) * 3.6:.1f} km/h."))
+            "Peak of |X1/X3| on a 0.01 rad/s grid, every wheel mass; verdict: within 10% of 15.95 rad/s. "
+            + (f"15.95 rad/s is this bump at {bump.kmh_from_omega(15.95, L):.1f} km/h." if L else "")))
 
     # 2. 48,000-51,000 N/m safe at both frequencies (the paper's criterion: peak-to-peak body motion vs 0.30 m)
     claim = "With 48,000-51,000 N/m the vehicle is safe at both excitation frequencies"

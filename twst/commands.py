@@ -8,7 +8,7 @@ import math
 
 import numpy as np
 
-from . import claims, files, params, plots, study
+from . import bump, claims, files, params, plots, study
 from .compiled import MODELS, TwstError
 
 
@@ -129,10 +129,11 @@ def cmd_frf(args) -> int:
         if "length" not in ps.bump:
             raise UsageError(f"{ps.path}: missing key 'bump.length' (m), needed for --speed-kmh")
         speed = parse_range(args.speed_kmh, "--speed-kmh")
-        omega = 2 * np.pi * speed / 3.6 / ps.bump["length"]
+        omega = bump.omega_from_kmh(speed, ps.bump["length"])
     else:
         omega = parse_range(args.omega or "0.5:60:300", "--omega")
-        speed = omega * ps.bump["length"] / (2 * np.pi) * 3.6 if "length" in ps.bump else np.full_like(omega, np.nan)
+        speed = (bump.kmh_from_omega(omega, ps.bump["length"]) if "length" in ps.bump
+                 else np.full_like(omega, np.nan))
     ins = [r["name"] for r in model.info["road_inputs"]]
     inp = args.input or ins[-1 if model_name == "twst2" else 1]
     if inp not in ins:
@@ -222,10 +223,10 @@ def summary_lines(ps, sw, cl) -> list:
     if {"height", "length"} <= set(ps.bump):
         from . import transient
         L = ps.bump["length"]
-        v = worst["omega_rad_s"] * L / (2 * np.pi)
+        v = bump.speed_from_omega(worst["omega_rad_s"], L)
         p = [worst["m1_kg"], worst["m2_kg"], worst["k1_N_m"], worst["k2_N_m"], worst["c_N_s_m"]]
         c = transient.cross(p, v, ps.bump["height"], L, liftoff=True)
-        lines.append(f"one bump crossed in time at {v * 3.6:.1f} km/h ({worst['k1_N_m']:,.0f} N/m, "
+        lines.append(f"one bump crossed in time at {bump.kmh(v):.1f} km/h ({worst['k1_N_m']:,.0f} N/m, "
                      f"{worst['m1_kg']:g} kg): body rises {c.body[0].max():.3f} m, the wheel is off the road for "
                      f"{c.airborne_time[0]:.2f} s")
     return lines

@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 
 from . import claims as claims_mod
-from . import files, info, plots
+from . import bump, files, info, plots
 
 CSS = """body{font-family:system-ui,sans-serif;max-width:1100px;margin:2em auto;padding:0 1em;color:#222}
 table{border-collapse:collapse;margin:1em 0;font-size:0.9em}td,th{border:1px solid #ccc;padding:4px 8px;
@@ -43,7 +43,7 @@ def resonance_speeds(sw) -> list:
         cells = [f"{label} {k1:,.0f}".strip()]
         for m1 in sorted({r["m1_kg"] for r in sw.rows}):
             w = claims_mod.peak_frequency([m1, m2, k1, k2, c])
-            cells.append(f"{w:.2f} rad/s = {w * L / (2 * np.pi) * 3.6:.1f} km/h" if L else f"{w:.2f} rad/s")
+            cells.append(f"{w:.2f} rad/s = {bump.kmh_from_omega(w, L):.1f} km/h" if L else f"{w:.2f} rad/s")
         rows.append(cells)
     return rows
 
@@ -71,12 +71,12 @@ def crossing_rows(ps, sw) -> tuple:
     p = np.array([[m1, m2, k1, corner["k2"][0], corner["c"][0]] for k1, m1 in sets])
     rows, headline = [], None
     for w in sw.omegas:
-        v = w * L / (2 * np.pi)
+        v = bump.speed_from_omega(w, L)
         lin = transient.cross(p, v, H, L, liftoff=False)
         lift = transient.cross(p, v, H, L, liftoff=True)
         for s, (k1, m1) in enumerate(sets):
             label = next((r["k1_label"] for r in sw.rows if r["k1_N_m"] == k1), "")
-            rows.append([f"{w:.2f} ({v * 3.6:.1f} km/h)", f"{label} {k1:,.0f}".strip(), m1,
+            rows.append([f"{w:.2f} ({bump.kmh(v):.1f} km/h)", f"{label} {k1:,.0f}".strip(), m1,
                          f"{lin.body[s].max():.3f}", f"{lift.body[s].max():.3f}",
                          f"{lift.body[s].max() - lift.body[s].min():.3f}", f"{lift.airborne_time[s]:.3f}"])
         if headline is None or abs(w - 15.95) < abs(headline[0] - 15.95):
@@ -96,7 +96,7 @@ def write(out: Path, ps, sw, claims) -> None:
     plots.one_cycle(ps, w6, heavy, m2, ke, out / "fig6.png")
     cross_rows, (w_h, c_lin, c_lift, (k_h, m_h)) = crossing_rows(ps, sw)
     plots.crossing(c_lin, c_lift, f"k1 = {k_h:,.0f} N/m, m1 = {m_h:g} kg, m2 = {m2:g} kg, "
-                   f"{w_h * ps.bump['length'] / (2 * np.pi) * 3.6:.1f} km/h", out / "crossing.png")
+                   f"{bump.kmh_from_omega(w_h, ps.bump['length']):.1f} km/h", out / "crossing.png")
     rec = info.verification()
     parts = [f"<!doctype html><html><head><meta charset='utf-8'><title>twst report: {_e(ps.title)}</title>"
              f"<style>{CSS}</style></head><body>",

@@ -17,6 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from . import bump
 from .compiled import TWST2
 from .params import ParameterSet, ParamError
 
@@ -55,7 +56,7 @@ def excitation(ps: ParameterSet) -> list:
     if ps.omega:
         return list(ps.omega)
     if {"speed_kmh", "length"} <= set(ps.bump):
-        return [2 * np.pi * ps.bump["speed_kmh"] / 3.6 / ps.bump["length"]]
+        return [bump.omega_from_kmh(ps.bump["speed_kmh"], ps.bump["length"])]
     raise ParamError(f"{ps.path}: no excitation: give [excitation] omega, or [bump] speed_kmh and length")
 
 
@@ -91,7 +92,7 @@ def sweep(ps: ParameterSet) -> Sweep:
                 "body_amplitude_m": abs(h[i_x1]) * A, "wheel_amplitude_m": abs(h[i_x2]) * A,
                 "relative_amplitude_m": abs(h[i_defl]) * A,
                 "body_phase_deg": float(lag_deg(h[i_x1])), "wheel_phase_deg": float(lag_deg(h[i_x2])),
-                "speed_km_h": w * L / (2 * np.pi) * 3.6 if L else float("nan"),
+                "speed_km_h": bump.kmh_from_omega(w, L) if L else float("nan"),
                 "k2_N_m": k2, "c_N_s_m": c,
                 "k1_label": k1_labels[idx[names.index("k1")]] if k1_labels else "",
                 "occupants": occupants[idx[names.index("m1")]] if occupants else "",
