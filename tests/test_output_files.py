@@ -210,6 +210,48 @@ def test_a_failed_write_leaves_the_old_file_and_no_temporary(tmp_path):
     assert f.read_bytes() == b"old" and _listing(tmp_path) == ["f.png"]
 
 
+# ------------------------------------------------------------------ a write that fails midway
+
+FULL = "/dev/full"  # a character device on which every write fails with ENOSPC
+
+
+@pytest.mark.skipif(not os.path.exists(FULL), reason="no /dev/full")
+@pytest.mark.parametrize("command", [
+    ["sweep", "--params", "paper"],
+    ["ride", "--params", "paper", "--road-class", "C", "--speed-kmh", "40"],
+    ["crossing", "--params", "rickshaw", "--speed-kmh", "30"],
+    ["stability", "--params", "rickshaw", "--speed-kmh", "30", "--json"],
+])
+def test_a_write_error_is_one_line_naming_the_output(tmp_path, command):
+    line = one_error_line(run_twst(*command, "--csv", FULL, cwd=tmp_path))
+    assert line.startswith(f"twst {command[0]}: {FULL}: cannot write") and "No space left on device" in line, line
+
+
+def test_an_os_error_while_writing_a_file_leaves_it_whole_and_names_it(tmp_path):
+    f = tmp_path / "f.csv"
+    f.write_bytes(b"old")
+    target = files.file_target(str(f))
+
+    def half_then_full(path):
+        path.write_bytes(b"half")
+        raise OSError(28, "No space left on device")
+
+    with pytest.raises(files.OutputError, match=r"f\.csv: cannot write: No space left on device"):
+        files.write_bytes_with(target, half_then_full)
+    assert f.read_bytes() == b"old" and _listing(tmp_path) == ["f.csv"]
+
+
+def test_an_os_error_while_filling_a_folder_leaves_it_as_it_was(tmp_path):
+    out = tmp_path / "figs"
+    out.mkdir()
+    (out / "old.png").write_bytes(b"old")
+    with pytest.raises(files.OutputError, match="figs: cannot write: No space left on device"):
+        with files.staged_dir(files.dir_target(str(out))) as stage:
+            (stage / "new.png").write_bytes(b"half")
+            raise OSError(28, "No space left on device")
+    assert _listing(out) == ["old.png"] and _listing(tmp_path) == ["figs"]
+
+
 # ------------------------------------------------------------------ folders of outputs
 
 def _page_files(folder):

@@ -1,12 +1,15 @@
 """The ``twst`` command: one module per subcommand, each with ``add(sub)``
 (its arguments) and ``run(args)``.  Every subcommand reports bad input as one
-line on stderr naming what and where, exits with status 2, and writes nothing.
+line on stderr naming what and where, exits with status 2, and writes nothing;
+an output that fails while it is written (a full disk) is one line naming it and
+the reason, exit status 2, never a traceback (twst.io.files.OutputError).
 Nothing heavy (matplotlib) is imported before a command runs."""
 from __future__ import annotations
 
 import argparse
 import sys
 
+from ..io.files import OutputError
 from . import check, crossing, design, fmu, frf, modes, report, ride, stability, summary, sweep
 from .common import UsageError, join_negative_values
 
@@ -40,7 +43,7 @@ def main(argv=None) -> int:
         return exc.code if isinstance(exc.code, int) else 2
     try:
         return args.func(args)
-    except UsageError as exc:
+    except (UsageError, OutputError) as exc:  # bad input, or an output that could not be written
         print(f"twst {args.command}: {exc}", file=sys.stderr)
         return 2
     except BrokenPipeError:

@@ -16,6 +16,12 @@
   folder and moved in at the end; files that an earlier run wrote there and
   this run did not (listed in the folder's ``.twst-manifest``) are removed, so
   that no stale figure sits beside the new page.
+* Writing itself can still fail (a full disk, ``/dev/full``, a descriptor
+  closed under us): every ``OSError`` while writing is one
+  :class:`OutputError` naming the output and the reason; a regular file is
+  then untouched (the temporary is removed), a folder keeps what it had.
+  A closed pipe (``BrokenPipeError``) is not an error of the output: it is
+  passed on, for the command to end quietly as ``head`` expects.
 """
 from __future__ import annotations
 
@@ -33,7 +39,19 @@ MANIFEST = ".twst-manifest"
 
 
 class OutputError(ValueError):
-    pass
+    """An output that cannot be written: one line naming it and the reason."""
+
+
+@contextlib.contextmanager
+def _writing(arg: str):
+    """Turn an OSError while writing output ``arg`` into an OutputError."""
+    try:
+        yield
+    except BrokenPipeError:
+        raise
+    except OSError as exc:
+        reason = exc.strerror or str(exc)
+        raise OutputError(f"{arg}: cannot write: {reason}") from None
 
 
 @dataclass(frozen=True)
@@ -163,40 +181,45 @@ def _finish(tmp: Path, target: Path, existed: bool) -> None:
 
 
 def write_bytes_with(target: FileTarget, write) -> None:
-    """Produce a file with ``write(path)`` and put it at target, whole or not at all."""
+    """Produce a file with ``write(path)`` and put it at target, whole or not at
+    all; an OSError on the way is an OutputError naming the target."""
     if target.kind == "stdout":
         raise OutputError(f"{target.arg}: standard output is only for text")
-    if target.kind == "special":
-        with tempfile.TemporaryDirectory() as tmpdir:
-            tmp = Path(tmpdir) / "out"
+    with _writing(target.arg):
+        if target.kind == "special":
+            with tempfile.TemporaryDirectory() as tmpdir:
+                tmp = Path(tmpdir) / "out"
+                write(tmp)
+                with open(target.path, "ab") as out, open(tmp, "rb") as src:
+                    shutil.copyfileobj(src, out)
+            return
+        fd, name = tempfile.mkstemp(prefix="." + target.path.name + ".", suffix=target.path.suffix,
+                                    dir=target.path.parent)
+        os.close(fd)
+        tmp = Path(name)
+        try:
             write(tmp)
-            with open(target.path, "ab") as out, open(tmp, "rb") as src:
-                shutil.copyfileobj(src, out)
-        return
-    fd, name = tempfile.mkstemp(prefix="." + target.path.name + ".", suffix=target.path.suffix,
-                                dir=target.path.parent)
-    os.close(fd)
-    tmp = Path(name)
-    try:
-        write(tmp)
-        _finish(tmp, target.path, target.kind == "regular" and target.path.exists())
-    except BaseException:
-        with contextlib.suppress(FileNotFoundError):
-            tmp.unlink()
-        raise
+            _finish(tmp, target.path, target.kind == "regular" and target.path.exists())
+        except BaseException:
+            with contextlib.suppress(FileNotFoundError):
+                tmp.unlink()
+            raise
 
 
 def write_text(target, text: str) -> None:
-    """Write text to a FileTarget (or a plain path inside a staging folder)."""
+    """Write text to a FileTarget (or a plain path inside a staging folder);
+    an OSError is an OutputError naming the target."""
     if isinstance(target, (str, Path)):
-        Path(target).write_text(text, encoding="utf-8", newline="")  # inside a staging folder
+        with _writing(str(target)):
+            Path(target).write_text(text, encoding="utf-8", newline="")  # inside a staging folder
         return
     if target.kind == "stdout":
-        sys.stdout.write(text)
-        sys.stdout.flush()
+        with _writing("standard output" if target.arg == "-" else target.arg):
+            sys.stdout.write(text)
+            sys.stdout.flush()
         return
     if target.kind == "special":
-        with open(target.path, "a", encoding="utf-8", newline="") as f:
+        with _writing(target.arg), open(target.path, "a", encoding="utf-8", newline="") as f:
             f.write(text)
         return
     write_bytes_with(target, lambda path: path.write_text(text, encoding="utf-8", newline=""))
@@ -206,27 +229,35 @@ def write_text(target, text: str) -> None:
 def staged_dir(target: DirTarget):
     """Yield an empty staging folder; on success move its files into the
     target folder, drop what an earlier run left there, and record the new
-    files in the folder's manifest."""
+    files in the folder's manifest.  An OSError while the stage is filled or
+    moved in is an OutputError naming the folder."""
     real = target.path
-    stage = Path(tempfile.mkdtemp(prefix="." + real.name + ".", dir=real.parent))
+    with _writing(target.arg):
+        stage = Path(tempfile.mkdtemp(prefix="." + real.name + ".", dir=real.parent))
     try:
-        yield stage
-        real.mkdir(mode=0o777, exist_ok=True)  # the umask applies
-        old = set()
-        manifest = real / MANIFEST
-        if manifest.is_file():
-            old = {n for n in manifest.read_text(encoding="utf-8").splitlines() if n and "/" not in n}
-        new = sorted(f.name for f in stage.iterdir())
-        mask = umask()
-        for name in new:
-            os.chmod(stage / name, 0o666 & ~mask)
-            os.replace(stage / name, real / name)
-        for name in sorted(old - set(new)):
-            with contextlib.suppress(FileNotFoundError, IsADirectoryError):
-                (real / name).unlink()
-        tmp = stage / MANIFEST
-        tmp.write_text("".join(n + "\n" for n in new), encoding="utf-8")
-        os.chmod(tmp, 0o666 & ~mask)
-        os.replace(tmp, manifest)
+        with _writing(target.arg):
+            yield stage
+        with _writing(target.arg):
+            _move_in(stage, real)
     finally:
         shutil.rmtree(stage, ignore_errors=True)
+
+
+def _move_in(stage: Path, real: Path) -> None:
+    real.mkdir(mode=0o777, exist_ok=True)  # the umask applies
+    old = set()
+    manifest = real / MANIFEST
+    if manifest.is_file():
+        old = {n for n in manifest.read_text(encoding="utf-8").splitlines() if n and "/" not in n}
+    new = sorted(f.name for f in stage.iterdir())
+    mask = umask()
+    for name in new:
+        os.chmod(stage / name, 0o666 & ~mask)
+        os.replace(stage / name, real / name)
+    for name in sorted(old - set(new)):
+        with contextlib.suppress(FileNotFoundError, IsADirectoryError):
+            (real / name).unlink()
+    tmp = stage / MANIFEST
+    tmp.write_text("".join(n + "\n" for n in new), encoding="utf-8")
+    os.chmod(tmp, 0o666 & ~mask)
+    os.replace(tmp, manifest)
