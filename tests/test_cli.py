@@ -118,6 +118,66 @@ def test_units_in_every_stdout_table(tmp_path):
 
 # ------------------------------------------------------------------ frf: peak, plot
 
+def test_frf_says_when_the_largest_response_is_at_an_end_of_the_range(tmp_path):
+    # the rickshaw's rear corner resonates near 16 rad/s, about 44 km/h over its 4.8 m bump
+    r = run_twst("frf", "--params", "rickshaw", "--model", "twst2", "--speed-kmh", "10:30:3", cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    row = r.stdout.splitlines()[-1]
+    assert row.rstrip().endswith("largest at the end of the range: no peak inside it"), row
+    r = run_twst("frf", "--params", "rickshaw", "--model", "twst2", "--speed-kmh", "80:120:3", cwd=tmp_path)
+    assert r.stdout.splitlines()[-1].rstrip().endswith("largest at the start of the range: no peak inside it")
+    r = run_twst("frf", "--params", "rickshaw", "--model", "twst2", "--speed-kmh", "10:120:300", cwd=tmp_path)
+    assert "range" not in r.stdout.splitlines()[-1]  # a peak inside the range is a peak
+
+
+def _lists(tmp_path, name, table, lists, extra=""):
+    """A parameter file whose table has the given lists (name -> number of values)."""
+    base = {"corner": dict(m1=150.0, m2=10.0, k1=50000.0, k2=250000.0, c=2000.0),
+            "vehicle": dict(m1=440, m2=10.3, Ixx=145, Iyy=330, k1=26000, k2=48000, k3=250490, c1=1200, c2=2207.5,
+                            L1=1.33, L2=0.67, b=0.575, h=0.55)}[table]
+    lines = ["title = 'many'", f"[{table}]"]
+    for k, v in base.items():
+        n = lists.get(k, 1)
+        lines.append(f"{k} = {[float(v) * (1 + 0.01 * i) for i in range(n)] if n > 1 else float(v)}")
+    lines += ["[bump]", "height = 0.12", "length = 4.8", "speed_kmh = 40"]
+    (tmp_path / name).write_text("\n".join(lines) + "\n" + extra)
+    return name
+
+
+DESIGN = """[design]
+vary = { k1 = [20000, 150000], c = [200, 8000] }
+road_class = "B"
+speed_kmh = 40
+travel_m = 0.10
+sag_m = 0.05
+"""
+
+
+@pytest.mark.parametrize("command, table, lists, extra, message", [
+    (["modes"], "corner", dict(m1=10, m2=10, k1=10, k2=10, c=3), "",
+     "30,000 parameter sets; at most 20,000 in one run of twst modes"),
+    (["sweep"], "corner", dict(m1=10, m2=10, k1=10, k2=10, c=21), "",
+     "210,000 parameter sets x 1 frequencies = 210,000 points; twst sweep takes at most 200,000"),
+    (["design"], "corner", dict(m1=5, m2=3, k2=7), DESIGN,
+     "105 parameter set(s) x 1 speed(s) = 105 load cases; twst design takes at most 100"),
+    (["stability", "--speed-kmh", "1:200:2000"], "vehicle", dict(k2=11), "",
+     "11 parameter sets; at most 10 at 2,000 speed(s) (20,000 crossings, sets x speeds, in one run)"),
+    (["ride", "--road-class", "C", "--speed-kmh", "1:200:1000000"], "corner", dict(m1=3, m2=3, k1=3, k2=3, c=3), "",
+     "--speed-kmh 1:200:1000000: at most 2,000 speeds in one run"),
+    (["ride", "--road-class", "C", "--speed-kmh", "1:200:2000"], "corner", dict(m1=3, m2=3, k1=3, k2=3, c=3), "",
+     "243 parameter sets; at most 100 at 2,000 speed(s) (200,000 sets x speeds in one run of twst ride)"),
+    (["ride", "--model", "twst2", "--road-class", "C", "--speed-kmh", "1:200:20000"], "corner", {}, "",
+     "at most 2,000 speeds in one run"),
+    (["ride", "--road-class", "C", "--speed-kmh", "40"], "corner", dict(m1=9, k1=9, c=9), "",
+     "twst2: 729 parameter set(s) x "),
+])
+def test_a_run_too_large_is_refused_before_computing(tmp_path, command, table, lists, extra, message):
+    name = _lists(tmp_path, "many.toml", table, lists, extra)
+    line = one_error_line(run_twst(*command, "--params", name, cwd=tmp_path))
+    assert f"many.toml: {message}" in line or message in line, line
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["many.toml"]
+
+
 def test_frf_prints_the_peak_of_the_input_it_plots(tmp_path):
     omega = np.linspace(0.5, 30, 2951)
     p = twst.TWST6.vector({n: v[0] for n, v in params.load("rickshaw").values("vehicle").items()
@@ -265,6 +325,14 @@ def test_labels_that_are_tables_are_a_clear_error(tmp_path, case):
     (("sweep", "--bogus"), "unrecognized arguments: --bogus"),
     (("frf", "--model", "twst9"), "invalid choice: 'twst9'"),
     (("check", "--derive", "--recorded"), "not allowed with argument"),
+    (("frf", "--csv", "newdir/"), "--csv newdir/: names a folder, expected a file name"),
+    (("frf", "--csv", "newdir/."), "--csv newdir/.: names a folder, expected a file name"),
+    (("frf", "--plot", "newdir/"), "--plot newdir/: names a folder"),
+    (("frf", "--omega", "10:20:1"), "malformed range '10:20:1': need START < STOP and N >= 2"),
+    (("stability", "--speed-kmh", "10:20:1"), "need START < STOP and N >= 2 (one value is written V, e.g. "
+     "--speed-kmh 10)"),
+    (("crossing", "--speed-kmh", "10:20:3"), "--speed-kmh 10:20:3: one speed V in km/h"),
+    (("stability", "--speed-kmh", "1:200:2001"), "--speed-kmh 1:200:2001: at most 2,000 speeds in one run"),
 ])
 def test_bad_input_exits_2_with_one_line_and_writes_nothing(tmp_path, args, message):
     (tmp_path / "bad.toml").write_text(GOOD.replace("m1 = 150.0", "m1 = -1.0"))

@@ -25,6 +25,7 @@ import numpy as np
 import pytest
 
 from conftest import ROOT
+from helpers import run_twst
 
 CC = shutil.which("cc") or shutil.which("gcc")
 
@@ -58,8 +59,7 @@ ME_RTOL, CS_RTOL = 1e-4, 1e-3
 def built(tmp_path_factory):
     """The FMUs from `twst fmu --out` run outside the source tree (the installed package)."""
     work = tmp_path_factory.mktemp("fmu-build")
-    r = subprocess.run([sys.executable, "-m", "twst", "fmu", "--out", "out"], cwd=work, capture_output=True,
-                       text=True, timeout=600)
+    r = run_twst("fmu", "--out", "out", cwd=work, timeout=600)
     assert r.returncode == 0, r.stderr
     where = subprocess.run([sys.executable, "-c", "import twst; print(twst.__file__)"], cwd=work,
                            capture_output=True, text=True, check=True).stdout.strip()
@@ -349,8 +349,8 @@ def test_a_changed_parameter_gives_twst_crossing_with_that_parameter(fmus, tmp_p
     path = tmp_path / "stiff.toml"
     path.write_text("[vehicle]\n" + "".join(f"{k} = {float(v)!r}\n" for k, v in values.items()) +
                     f"[bump]\nheight = {ps.bump['height']!r}\nlength = {ps.bump['length']!r}\n")
-    r = subprocess.run([sys.executable, "-m", "twst", "crossing", "--params", str(path), "--road", "rear_left",
-                        "--speed-kmh", "40", "--json"], cwd=tmp_path, capture_output=True, text=True, check=True)
+    r = run_twst("crossing", "--params", path, "--road", "rear_left", "--speed-kmh", "40", "--json", cwd=tmp_path,
+                 check=True)
     ref = json.loads(r.stdout)
     road, t_end, default = reference(40)
     assert rel(ref["peak_roll_deg"], default.peak_roll_deg) > 10 * CS_RTOL  # the spring matters
@@ -440,8 +440,7 @@ def test_the_readme_fmpy_example_runs(fmus, tmp_path):
 def test_twst_fmu_without_a_c_compiler_is_one_line_and_exit_2(tmp_path):
     empty = tmp_path / "empty-path"
     empty.mkdir()
-    r = subprocess.run([sys.executable, "-m", "twst", "fmu", "--out", str(tmp_path / "out")], cwd=tmp_path,
-                       capture_output=True, text=True, env={"PATH": str(empty)})
+    r = run_twst("fmu", "--out", tmp_path / "out", cwd=tmp_path, env={"PATH": str(empty)})
     assert r.returncode == 2
     assert len(r.stderr.splitlines()) == 1 and "no C compiler found" in r.stderr, r.stderr
     assert not (tmp_path / "out").exists()

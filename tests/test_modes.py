@@ -3,8 +3,6 @@
 compiled code), SciPy's eigensolvers, and the damped modes paired with the
 undamped ones by following every eigenvalue as the damping grows from zero."""
 import json
-import subprocess
-import sys
 
 import numpy as np
 import pytest
@@ -12,6 +10,7 @@ import scipy.linalg
 from scipy.optimize import linear_sum_assignment
 
 import twst
+from helpers import run_twst
 from twst.core import modes as modes_mod
 from twst.io import params
 
@@ -190,9 +189,8 @@ def test_modes_are_batched(rickshaw, rng):
     assert np.allclose(m.f_undamped_hz[1, 2], np.sqrt(w2) / (2 * np.pi), rtol=1e-10)
 
 
-def test_twst_modes_json_is_what_the_issue_specifies(rickshaw):
-    r = subprocess.run([sys.executable, "-m", "twst", "modes", "--params", "rickshaw", "--json"],
-                       capture_output=True, text=True)
+def test_twst_modes_json_is_what_the_issue_specifies(rickshaw, tmp_path):
+    r = run_twst("modes", "--params", "rickshaw", "--json", cwd=tmp_path)
     assert r.returncode == 0, r.stderr
     data = json.loads(r.stdout)
     assert isinstance(data, list) and len(data) == 1
@@ -206,8 +204,7 @@ def test_twst_modes_json_is_what_the_issue_specifies(rickshaw):
     w = np.sqrt(scipy.linalg.eigh(*paper_matrices(*rickshaw)[::-2], eigvals_only=True)) / (2 * np.pi)
     assert np.allclose([d["f_undamped_hz"] for d in modes], w, rtol=1e-10)
     # the paper preset: 2-DOF, one object per parameter set of Table 1
-    r = subprocess.run([sys.executable, "-m", "twst", "modes", "--params", "paper", "--json"],
-                       capture_output=True, text=True)
+    r = run_twst("modes", "--params", "paper", "--json", cwd=tmp_path)
     data = json.loads(r.stdout)
     assert len(data) == 50 and all(len(d["modes"]) == 2 for d in data)
     assert {d["modes"][0]["name"] for d in data} == {"body bounce"}

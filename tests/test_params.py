@@ -7,7 +7,6 @@ import csv
 import datetime
 import math
 import os
-import subprocess
 import sys
 import tempfile
 from pathlib import Path
@@ -17,6 +16,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 import twst
+from helpers import run_twst
 from twst.io import params
 
 if sys.version_info >= (3, 11):
@@ -286,8 +286,7 @@ def test_the_command_on_any_value_is_a_result_or_one_line_and_no_file(key, value
     """A handful of the same files through `twst sweep` in a fresh process."""
     with tempfile.TemporaryDirectory() as tmp:
         (Path(tmp) / "p.toml").write_text(with_value(key, value), encoding="utf-8")
-        r = subprocess.run([sys.executable, "-m", "twst", "sweep", "--params", "p.toml", "--csv", "out.csv"],
-                           cwd=tmp, capture_output=True, text=True, timeout=120, env=dict(os.environ))
+        r = run_twst("sweep", "--params", "p.toml", "--csv", "out.csv", cwd=tmp, timeout=120, env=dict(os.environ))
         assert "Traceback" not in r.stderr, r.stderr
         if r.returncode == 0:
             assert expected(key, value) is not None, (key, value)

@@ -2,24 +2,20 @@
 figures, and every bad input as one line with exit status 2."""
 import csv
 import json
-import subprocess
-import sys
 
 import numpy as np
 import pytest
 
 import twst
+from helpers import one_error_line, run_twst
 from twst.analysis import ride
 from twst.io import params
 from twst.road import iso8608
 
 
-def twst_cmd(*args, cwd=None):
-    return subprocess.run([sys.executable, "-m", "twst", *args], capture_output=True, text=True, cwd=cwd)
-
-
-def test_ride_json_is_what_the_issue_specifies():
-    r = twst_cmd("ride", "--params", "rickshaw", "--model", "twst6", "--road-class", "C", "--speed-kmh", "40", "--json")
+def test_ride_json_is_what_the_issue_specifies(tmp_path):
+    r = run_twst("ride", "--params", "rickshaw", "--model", "twst6", "--road-class", "C", "--speed-kmh", "40", "--json",
+                 cwd=tmp_path)
     assert r.returncode == 0, r.stderr
     data = json.loads(r.stdout)
     assert isinstance(data, list) and len(data) == 1
@@ -40,7 +36,8 @@ def test_ride_json_is_what_the_issue_specifies():
 
 def test_ride_csv_and_plots_for_a_swept_file(tmp_path):
     out = tmp_path / "ride.csv"
-    r = twst_cmd("ride", "--params", "paper", "--road-class", "B", "--speed-kmh", "20:60:3", "--csv", str(out))
+    r = run_twst("ride", "--params", "paper", "--road-class", "B", "--speed-kmh", "20:60:3", "--csv", str(out),
+                 cwd=tmp_path)
     assert r.returncode == 0, r.stderr
     rows = list(csv.DictReader(out.open()))
     assert len(rows) == 50 * 3  # every parameter set of Table 1 at every speed
@@ -53,14 +50,14 @@ def test_ride_csv_and_plots_for_a_swept_file(tmp_path):
     assert float(first["rear_tyre_load_ratio"]) == pytest.approx(
         float(first["rear_tyre_force_rms_N"]) / float(first["rear_static_load_N"]), rel=1e-9)
     assert "wrote" in r.stdout and "integration:" in r.stdout
-    r = twst_cmd("ride", "--params", "rickshaw", "--model", "twst2", "--gd0", "100e-6", "--speed-kmh", "30:90:4",
-                 "--plot", str(tmp_path / "figs"))
+    r = run_twst("ride", "--params", "rickshaw", "--model", "twst2", "--gd0", "100e-6", "--speed-kmh", "30:90:4",
+                 "--plot", str(tmp_path / "figs"), cwd=tmp_path)
     assert r.returncode == 0, r.stderr
     assert sorted(p.name for p in (tmp_path / "figs").glob("*.png")) == ["psd_set0.png", "speed_set0.png"]
 
 
 def test_modes_plot(tmp_path):
-    r = twst_cmd("modes", "--params", "rickshaw", "--plot", str(tmp_path / "m"))
+    r = run_twst("modes", "--params", "rickshaw", "--plot", str(tmp_path / "m"), cwd=tmp_path)
     assert r.returncode == 0, r.stderr
     assert sorted(p.name for p in (tmp_path / "m").glob("*.png")) == [f"twst6_mode{k}.png" for k in range(1, 7)]
     assert "roll" in r.stdout and "overdamped" not in r.stdout.split("\n", 2)[2]
@@ -80,7 +77,8 @@ c = 0
     (("--road-class", "Z", "--speed-kmh", "40"), "road class 'Z'"),
     (("--gd0", "abc", "--speed-kmh", "40"), "--gd0 abc"),
     (("--gd0", "-1", "--speed-kmh", "40"), "Gd(n0) = -1.0"),
-    (("--road-class", "C", "--speed-kmh", "0"), "at least 0.1 km/h"),
+    (("--road-class", "C", "--speed-kmh", "0"), "--speed-kmh 0: outside 0.1 to 200 km/h"),
+    (("--road-class", "C", "--speed-kmh", "10:20:1"), "malformed range '10:20:1': need START < STOP and N >= 2"),
     (("--road-class", "C", "--speed-kmh", "60:20:3"), "malformed range"),
     (("--road-class", "C", "--speed-kmh", "40", "--band", "10:1"), "band"),
     (("--road-class", "C", "--speed-kmh", "40", "--band", "x"), "malformed band"),
@@ -88,13 +86,15 @@ c = 0
     (("--road-class", "C", "--speed-kmh", "40", "--plot", "/nonexistent/dir"), "--plot"),
     (("--road-class", "C", "--speed-kmh", "40", "--json", "--csv", "-"), "standard output"),
     (("--speed-kmh", "40",), "one of the arguments --road-class --gd0 is required"),
-    (("--road-class", "C", "--speed-kmh", "40", "--params", "UNDAMPED"), "unbounded"),
+    (("--road-class", "C", "--speed-kmh", "40", "--params", "UNDAMPED"),
+     "undamped.toml: twst2: a mode has damping ratio 0 (below 1e-06): the RMS response to a random road is "
+     "unbounded"),
 ])
 def test_ride_bad_input_is_one_line_and_exit_2(tmp_path, args, words):
     f = tmp_path / "undamped.toml"
     f.write_text(UNDAMPED)
     args = tuple(str(f) if a == "UNDAMPED" else a for a in args)
-    r = twst_cmd("ride", *args, cwd=tmp_path)
+    r = run_twst("ride", *args, cwd=tmp_path)
     assert r.returncode == 2, (r.stdout, r.stderr)
     assert len(r.stderr.strip().splitlines()) == 1 and words in r.stderr, r.stderr
     assert "Traceback" not in r.stderr and r.stdout == ""
@@ -102,7 +102,7 @@ def test_ride_bad_input_is_one_line_and_exit_2(tmp_path, args, words):
 
 
 def test_modes_bad_input_is_one_line_and_exit_2(tmp_path):
-    r = twst_cmd("modes", "--params", "nonexistent.toml", cwd=tmp_path)
+    r = run_twst("modes", "--params", "nonexistent.toml", cwd=tmp_path)
     assert r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1 and "no such file" in r.stderr
-    r = twst_cmd("modes", "--params", "rickshaw", "--plot", "/nonexistent/dir")
+    r = run_twst("modes", "--params", "rickshaw", "--plot", "/nonexistent/dir", cwd=tmp_path)
     assert r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1

@@ -3,22 +3,16 @@ paths, and the report's stability section."""
 import csv
 import json
 import math
-import subprocess
-import sys
 
 import numpy as np
 import pytest
 
 import twst
+from helpers import run_twst
 from twst.core import description
 
 RICK = dict(m1=440, m2=10.3, Ixx=145, Iyy=330, k1=26000, k2=48000, k3=250490, c1=1200, c2=2207.5, L1=1.33, L2=0.67,
             b=0.575, h=0.55)
-
-
-def run(*args, cwd):
-    return subprocess.run([sys.executable, "-m", "twst", *args], cwd=cwd, capture_output=True, text=True,
-                          timeout=300)
 
 
 def vehicle_file(tmp_path, name="v.toml", drop=(), bump=True, **changes):
@@ -36,8 +30,8 @@ def vehicle_file(tmp_path, name="v.toml", drop=(), bump=True, **changes):
 @pytest.fixture(scope="module")
 def crossing_run(tmp_path_factory):
     d = tmp_path_factory.mktemp("crossing")
-    r = run("crossing", "--params", "rickshaw", "--road", "rear_left", "--speed-kmh", "30", "--json", cwd=d)
-    r2 = run("crossing", "--params", "rickshaw", "--road", "rear_left", "--speed-kmh", "30", "--csv", "c.csv",
+    r = run_twst("crossing", "--params", "rickshaw", "--road", "rear_left", "--speed-kmh", "30", "--json", cwd=d)
+    r2 = run_twst("crossing", "--params", "rickshaw", "--road", "rear_left", "--speed-kmh", "30", "--csv", "c.csv",
              "--plot", "c.png", cwd=d)
     return d, r, r2
 
@@ -94,7 +88,7 @@ def test_crossing_csv_columns_and_values(crossing_run):
 
 def test_stability_expands_lists_and_writes_csv_json_plot(tmp_path):
     f = vehicle_file(tmp_path, k2="[48000, 68600]")
-    r = run("stability", "--params", str(f), "--road", "rear_right", "--speed-kmh", "20:40:3", "--csv", "s.csv",
+    r = run_twst("stability", "--params", str(f), "--road", "rear_right", "--speed-kmh", "20:40:3", "--csv", "s.csv",
             "--plot", "map", cwd=tmp_path)
     assert r.returncode == 0, r.stderr
     with open(tmp_path / "s.csv", newline="") as fh:
@@ -102,11 +96,11 @@ def test_stability_expands_lists_and_writes_csv_json_plot(tmp_path):
     assert [(int(x["set"]), float(x["k2_N_m"]), float(x["speed_km_h"])) for x in rows] == [
         (0, 48000, 20), (0, 48000, 30), (0, 48000, 40), (1, 68600, 20), (1, 68600, 30), (1, 68600, 40)]
     assert (tmp_path / "map" / "stability_map.png").read_bytes()[:4] == b"\x89PNG"
-    r = run("stability", "--params", str(f), "--road", "rear_right", "--speed-kmh", "30", "--json", cwd=tmp_path)
+    r = run_twst("stability", "--params", str(f), "--road", "rear_right", "--speed-kmh", "30", "--json", cwd=tmp_path)
     out = json.loads(r.stdout)
     assert len(out) == 2 and out[1]["parameters"]["k2"] == 68600 and out[1]["speed_kmh"] == 30
     # the same figures as twst crossing for the same case
-    r = run("crossing", "--params", str(vehicle_file(tmp_path, "one.toml", k2=68600)), "--road", "rear_right",
+    r = run_twst("crossing", "--params", str(vehicle_file(tmp_path, "one.toml", k2=68600)), "--road", "rear_right",
             "--speed-kmh", "30", "--json", cwd=tmp_path)
     one = json.loads(r.stdout)
     assert one["peak_roll_deg"] == out[1]["peak_roll_deg"]
@@ -130,7 +124,7 @@ def test_bad_input_is_one_line_exit_2_and_nothing_written(tmp_path, args, setup,
     if setup is not None:
         vehicle_file(tmp_path, **setup)
     before = {p.name for p in tmp_path.iterdir()}
-    r = run(*args, cwd=tmp_path)
+    r = run_twst(*args, cwd=tmp_path)
     assert r.returncode == 2, r.stdout + r.stderr
     assert message in r.stderr and "Traceback" not in r.stderr, r.stderr
     assert len(r.stderr.strip().splitlines()) == 1
@@ -139,13 +133,13 @@ def test_bad_input_is_one_line_exit_2_and_nothing_written(tmp_path, args, setup,
 
 def test_a_file_with_several_sets_is_refused_by_crossing(tmp_path):
     f = vehicle_file(tmp_path, h="[0.5, 0.6]")
-    r = run("crossing", "--params", str(f), "--speed-kmh", "30", cwd=tmp_path)
+    r = run_twst("crossing", "--params", str(f), "--speed-kmh", "30", cwd=tmp_path)
     assert r.returncode == 2 and "2 parameter sets (h have several values); twst crossing needs one" in r.stderr
 
 
 def test_twst6_commands_do_not_need_h(tmp_path):
     f = vehicle_file(tmp_path, drop=("h",))
-    r = run("frf", "--params", str(f), "--model", "twst6", "--omega", "1:10:3", "--csv", "-", cwd=tmp_path)
+    r = run_twst("frf", "--params", str(f), "--model", "twst6", "--omega", "1:10:3", "--csv", "-", cwd=tmp_path)
     assert r.returncode == 0, r.stderr
 
 

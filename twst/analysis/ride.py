@@ -22,7 +22,13 @@ For an ISO 8608 road the PSD factorises: G(f) = v^(w-1) Gd(n0) n0^w f^-w
 inside the band [n_lo v, n_hi v].  The integral of P_q f^-w over each panel
 of the frequency grid (``spectral``) is therefore done once for all speeds,
 and each speed only sums the panels inside its band: one batched compiled
-FRF call covers every parameter set and every speed.
+FRF call covers every parameter set and every speed (taken in chunks of sets
+of at most ``CHUNK_RESPONSES`` responses, so that memory stays bounded).
+
+Size.  The grid is shared by every set and speed: each speed adds its band
+edges, each set the clusters around its resonances.  A call of at most
+``MAX_SET_NODES`` sets x nodes is computed (about 15 s and under 1 GB for
+the 2-DOF corner); a larger one is refused before any response is computed.
 
 Integration error: the K15 result with the estimate |K15 - G7| summed over
 panels (``spectral``).  Panels are bisected, and only their halves
@@ -51,6 +57,8 @@ from . import iso2631, spectral
 RTOL = 1e-6  # default: estimated relative error of every RMS figure
 MAX_PASSES = 8  # refinement passes at most (each one batched FRF call on the bisected panels)
 MIN_DAMPING = 1e-6  # a mode with less damping makes the RMS response unbounded
+MAX_SET_NODES = 20_000_000  # parameter sets x frequency nodes of one call (the panel integrals keep S x P x Q)
+CHUNK_RESPONSES = 2_000_000  # complex responses of one compiled FRF call (32 MB)
 
 
 @dataclass
@@ -268,12 +276,29 @@ def grid_for(model, sets, road: iso8608.Road, speeds_m_s, lam=None,
                              per_decade=per_decade)
 
 
+def check_size(model, n_sets: int, grid: spectral.Grid) -> None:
+    """Refuse a call of more than MAX_SET_NODES sets x frequency nodes."""
+    n = n_sets * grid.nodes.size
+    if n > MAX_SET_NODES:
+        raise TwstError(f"{model.name}: {n_sets:,} parameter set(s) x {grid.nodes.size:,} frequency nodes = {n:,}; at "
+                        f"most {MAX_SET_NODES:,} in one call (each speed adds its band edges to the shared grid, each "
+                        "set its resonances: give fewer speeds or parameter values)")
+
+
 def _panel_values(model, sets, rq: RideQuantities, grid: spectral.Grid, road: iso8608.Road):
     """K15 and G7 panel integrals (S, P, Q) of every quantity's spectrum times
-    the road's frequency shape, from one batched compiled FRF call."""
-    H = model.frf_out(sets, 2 * np.pi * grid.nodes)  # (S, N, NOUT, NY)
-    Hq = rq.responses(H, grid.nodes)
-    return panel_spectra((Hq.real ** 2 + Hq.imag ** 2).sum(axis=-1), grid, road)
+    the road's frequency shape, from batched compiled FRF calls over chunks of
+    sets (each set's integrals are its own: chunking changes no number)."""
+    w = 2 * np.pi * grid.nodes
+    step = max(1, CHUNK_RESPONSES // max(1, grid.nodes.size * model.nout * model.ny))
+    k, g = [], []
+    for a in range(0, len(sets), step):
+        H = model.frf_out(sets[a:a + step], w)  # (s, N, NOUT, NY)
+        Hq = rq.responses(H, grid.nodes)
+        kc, gc = panel_spectra((Hq.real ** 2 + Hq.imag ** 2).sum(axis=-1), grid, road)
+        k.append(kc)
+        g.append(gc)
+    return (k[0], g[0]) if len(k) == 1 else (np.concatenate(k), np.concatenate(g))
 
 
 def ride(model, p, road: iso8608.Road, speeds_kmh, rtol: float = RTOL,
@@ -289,7 +314,8 @@ def ride(model, p, road: iso8608.Road, speeds_kmh, rtol: float = RTOL,
     v = speeds_kmh / 3.6
     rq = ride_quantities(model)
     grid = grid_for(model, sets, road, v, per_decade=per_decade)
-    k_all, g_all = _panel_values(model, sets, rq, grid, road)  # the one batched FRF call of the first pass
+    check_size(model, len(sets), grid)
+    k_all, g_all = _panel_values(model, sets, rq, grid, road)  # the batched FRF call(s) of the first pass
     passes, evaluated = 1, grid.nodes.size
     while True:
         wv = _speed_weights(grid, road, v)  # (V, P)
@@ -306,7 +332,7 @@ def ride(model, p, road: iso8608.Road, speeds_kmh, rtol: float = RTOL,
         if not flagged.any():
             break
         halves = grid.halves(flagged)
-        k_new, g_new = _panel_values(model, sets, rq, halves, road)  # one more batched call, new panels only
+        k_new, g_new = _panel_values(model, sets, rq, halves, road)  # one more pass, new panels only
         passes, evaluated = passes + 1, evaluated + halves.nodes.size
         keep = ~flagged
         grid = grid.select(keep).join(halves)

@@ -2,8 +2,8 @@
 (``twst.analysis.crossing``) per set and speed, and its figures.
 
 Parameter sets expand from a parameter file's table exactly as ``twst sweep``
-expands them (``twst.analysis.sweep.parameter_grid``: every combination, the
-last parameter fastest)."""
+expands them (``twst.analysis.sets``: every combination, the last parameter
+fastest)."""
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -13,7 +13,7 @@ import numpy as np
 from ..io.params import ParamError
 from ..road import wheels as road_wheels
 from . import crossing as crossing_mod
-from .sweep import parameter_grid
+from .sets import set_label
 
 
 @dataclass
@@ -42,25 +42,12 @@ class Stability:
         return set_label(self.model, self.sets[s], self.varied)
 
 
-def set_label(model, p, varied) -> str:
-    """What tells a parameter set apart from the others, e.g. 'k2 = 48,000 N/m, m1 = 440 kg'."""
-    units = {q["name"]: q["unit"] for q in model.parameters}
-    return ", ".join(f"{n} = {p[model.index(n)]:,.6g} {units[n]}" for n in varied) or "one parameter set"
-
-
 def bump_dimensions(ps, needed_by: str) -> tuple:
     """(height, length) [m] of the [bump] table, each required."""
     for key in ("height", "length"):
         if key not in ps.bump:
             raise ParamError(f"{ps.path}: missing key 'bump.{key}' (m), needed by {needed_by}")
     return ps.bump["height"], ps.bump["length"]
-
-
-def parameter_sets(model, ps, table: str, needed_by: str) -> tuple:
-    """Every parameter set of a file's table for a nonlinear model: (sets [S, NP], varied names)."""
-    values = ps.nonlinear(table, needed_by)
-    _, sets = parameter_grid(values, model.parameter_names)
-    return model.params(sets), [n for n in model.parameter_names if len(values[n]) > 1]
 
 
 def stability(model, sets, varied, wheels: str, height: float, length: float, speeds_kmh,

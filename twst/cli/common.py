@@ -43,10 +43,11 @@ def file_target(arg, option: str, text_only: bool = True):
     return target
 
 
-def reporter(*targets):
-    """print, or print to stderr when a result goes to standard output
-    (so that the data stream stays clean)."""
-    if any(t is not None and t.kind == "stdout" for t in targets):
+def reporter(*targets, json: bool = False):
+    """print, or print to stderr when a result goes to standard output (a
+    target that is standard output, or a --json document when ``json``), so
+    that the data stream stays clean."""
+    if json or any(t is not None and t.kind == "stdout" for t in targets):
         return lambda *a: print(*a, file=sys.stderr)
     return print
 
@@ -91,9 +92,11 @@ def join_negative_values(argv: list) -> list:
     return out
 
 
-def parse_range(text: str, option: str, what: str, unit: str, upper: float, allow_single: bool = False):
-    """START:STOP:N -> N evenly spaced values (or one value V when allowed),
-    each in [0, upper]."""
+def parse_range(text: str, option: str, what: str, unit: str, upper: float, allow_single: bool = False,
+                max_n: int = 1_000_000):
+    """START:STOP:N -> N evenly spaced values, START < STOP and N >= 2 (or one
+    value V when allowed: the only single-value form), each in [0, upper];
+    at most max_n values."""
     parts = text.split(":")
     form = "V or START:STOP:N" if allow_single else "START:STOP:N"
     try:
@@ -111,31 +114,41 @@ def parse_range(text: str, option: str, what: str, unit: str, upper: float, allo
         raise UsageError(f"{option} {text}: {what} must not be negative ({start:g} {unit})")
     if stop > upper:
         raise UsageError(f"{option} {text}: {what} above {upper:g} {unit}, the largest the model accepts")
-    if n != 1 and (n < 2 or stop <= start):
-        raise UsageError(f"{option}: malformed range '{text}': need START < STOP and N >= 2")
-    if n > 1_000_000:
-        raise UsageError(f"{option} {text}: at most 1,000,000 points")
+    if len(parts) == 3 and (n < 2 or stop <= start):
+        single = f" (one value is written V, e.g. {option} {parts[0]})" if allow_single else ""
+        raise UsageError(f"{option}: malformed range '{text}': need START < STOP and N >= 2{single}")
+    if n > max_n:
+        raise UsageError(f"{option} {text}: at most {max_n:,} {what} in one run")
     return np.linspace(start, stop, n)
 
 
-def parameter_sets(ps, model):
-    """Every parameter set of the file's table for ``model`` (lists expand, as
-    in ``sweep``): (sets [n, NP], names of the parameters that vary)."""
-    from ..analysis.sweep import parameter_grid
-    table = next(t for t, m in params.MODEL_TABLES.items() if m == model.name)
-    try:
-        values = ps.values(table)
-    except params.ParamError as exc:
-        raise UsageError(str(exc)) from None
-    _, sets = parameter_grid(values, model.parameter_names)
-    varied = [n for n in model.parameter_names if len(values[n]) > 1]
-    return sets, varied
+MAX_SPEEDS = 2000  # speeds of one run of ride or stability (each speed is a band of the ride's grid, a crossing)
 
 
-def set_label(model, p, varied) -> str:
-    """What tells this set apart from the others, e.g. 'k1 = 48,000 N/m, m1 = 150 kg'."""
-    units = {q["name"]: q["unit"] for q in model.parameters}
-    return ", ".join(f"{n} = {p[model.index(n)]:,.6g} {units[n]}" for n in varied) or "one parameter set"
+def bump_speeds(text: str, option: str = "--speed-kmh", single: bool = False, max_n: int = MAX_SPEEDS):
+    """Speeds over a bump or a road [km/h]: V (or START:STOP:N unless
+    ``single``), each within the model data's range of bump speeds."""
+    from ..core import description
+    q = description.bump_quantities()["speed_kmh"]
+    if single and ":" in text:
+        raise UsageError(f"{option} {text}: one speed V in km/h (twst stability takes a range)")
+    speeds = parse_range(text, option, "speeds", "km/h", math.inf, allow_single=True, max_n=max_n)
+    if speeds.min() < q["lower"] or speeds.max() > q["upper"]:
+        raise UsageError(f"{option} {text}: outside {q['lower']:g} to {q['upper']:g} km/h (the model data's range "
+                         "of speeds)")
+    return speeds
+
+
+def parameter_sets(ps, model, needed_by: str | None = None, max_sets: int | None = None, what: str = ""):
+    """The file's parameter sets for ``model`` (``twst.analysis.sets``), bad
+    values as one line naming the file; at most ``max_sets`` of them (counted
+    before they are expanded), ``what`` saying why."""
+    from ..analysis import sets
+    if max_sets is not None:
+        n = computing(sets.count, model, ps, needed_by, source=ps.path)
+        if n > max_sets:
+            raise UsageError(f"{ps.path}: {n:,} parameter sets; at most {max_sets:,} {what}".rstrip())
+    return computing(sets.parameter_sets, model, ps, needed_by, source=ps.path)
 
 
 def model_for(ps, name):

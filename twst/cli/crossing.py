@@ -31,22 +31,16 @@ def add_common(c, what: str) -> None:
                         "after the last wheel leaves it)")
 
 
-def load_model_and_bump(args, needed_by: str):
+def load_model_and_bump(args, needed_by: str, max_sets: int | None = None, what: str = ""):
     from ..analysis import stability
     from ..core.nonlinear import MODELS
     model = MODELS["twst6nl"]
     ps = common.load(args.params)
-    sets, varied = common.computing(stability.parameter_sets, model, ps, "vehicle", needed_by)
-    height, length = common.computing(stability.bump_dimensions, ps, needed_by)
+    sets, varied = common.parameter_sets(ps, model, needed_by, max_sets=max_sets, what=what)
+    height, length = common.computing(stability.bump_dimensions, ps, needed_by, source=ps.path)
     if args.duration is not None and not (math.isfinite(args.duration) and 0 < args.duration <= 600):
         raise common.UsageError(f"--duration {args.duration:g}: must be a number of seconds in (0, 600]")
     return model, ps, sets, varied, height, length
-
-
-def speed_limits():
-    from ..core import description
-    q = description.bump_quantities()["speed_kmh"]
-    return q["lower"], q["upper"]
 
 
 def columns(model, c):
@@ -108,21 +102,21 @@ def run(args) -> int:
     if len(sets) != 1:
         raise common.UsageError(f"{ps.path}: {len(sets)} parameter sets ({', '.join(varied)} have several "
                                 "values); twst crossing needs one (twst stability takes them all)")
-    lo, hi = speed_limits()
-    speed = args.speed_kmh if args.speed_kmh is not None else ps.bump.get("speed_kmh")
-    if speed is None:
+    if args.speed_kmh is not None:
+        speed = float(common.bump_speeds(args.speed_kmh, single=True)[0])
+    elif "speed_kmh" in ps.bump:
+        speed = ps.bump["speed_kmh"]  # checked against the same range by the parameter loader
+    else:
         raise common.UsageError(f"{ps.path}: no speed: give --speed-kmh V or [bump] speed_kmh")
-    if not (math.isfinite(speed) and lo <= speed <= hi):
-        raise common.UsageError(f"--speed-kmh {speed:g}: outside {lo:g} to {hi:g} km/h")
     from ..analysis import crossing
     from ..road.wheels import bump_under
     p = sets[0]
-    road = common.computing(bump_under, model, p, args.road, height, length, speed / 3.6)
-    c = common.computing(crossing.crossing, model, p, road, duration=args.duration)
+    road = common.computing(bump_under, model, p, args.road, height, length, speed / 3.6, source=ps.path)
+    c = common.computing(crossing.crossing, model, p, road, duration=args.duration, source=ps.path)
     f = crossing.figures(c)
-    text = common.computing(lambda: tables.csv_matrix(*columns(model, c))) if csv_target else None
+    text = common.computing(lambda: tables.csv_matrix(*columns(model, c)), source=ps.path) if csv_target else None
     result = f.as_json()
-    common.computing(tables.check_finite, [v for v in _numbers(result)], "crossing figures")
+    common.computing(tables.check_finite, [v for v in _numbers(result)], "crossing figures", source=ps.path)
     out = common.reporter(csv_target) if not args.json else (lambda *a: None)
     if args.json:
         print(json.dumps(result, indent=2))
@@ -156,7 +150,7 @@ def _numbers(obj):
 def add(sub) -> None:
     c = sub.add_parser("crossing", help=HELP, description=HELP + ".")
     add_common(c, "the crossing")
-    c.add_argument("--speed-kmh", type=float, metavar="V", help="speed over the bump in km/h (default: [bump] "
+    c.add_argument("--speed-kmh", metavar="V", help="speed over the bump in km/h (default: [bump] "
                    "speed_kmh of the file)")
     c.add_argument("--csv", metavar="FILE", help="write the time history (- for standard output): t_s, "
                    "road_front_m, road_rear_left_m, road_rear_right_m, heave_m, roll_deg (positive when the left "

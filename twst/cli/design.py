@@ -12,6 +12,9 @@ from ..io import files, tables
 from . import common
 
 MAX_ROWS = 30
+# load cases (parameter sets x speeds) of one problem: the paper's has 50 (under 1 s); 100 take about 13 s and
+# 0.6 GB, and time and memory grow faster than the count (200: about 110 s and 2 GB)
+MAX_LOAD_CASES = 100
 
 
 def _numbers(d: dict) -> list:
@@ -112,10 +115,14 @@ def run(args) -> int:
     ps = common.load(args.params)
     model = common.model_for(ps, args.model)
     from ..analysis import design
-    pr = common.computing(design.problem_from, ps, model)
-    res = common.computing(design.optimise, pr)
+    pr = common.computing(design.problem_from, ps, model, source=ps.path)
+    if pr.n_aw > MAX_LOAD_CASES:
+        raise common.UsageError(f"{ps.path}: {len(pr.cases):,} parameter set(s) x {len(pr.speeds_kmh)} speed(s) = "
+                                f"{pr.n_aw:,} load cases; twst design takes at most {MAX_LOAD_CASES} (give fewer "
+                                "values in the table or fewer design.speed_kmh)")
+    res = common.computing(design.optimise, pr, source=ps.path)
     d = design.as_dict(res)
-    out = (lambda *a: print(*a, file=sys.stderr)) if args.json else print  # keep the JSON stream clean
+    out = common.reporter(json=args.json)
     if not res.feasible:
         if args.json:
             print(json.dumps(d, indent=2))
@@ -131,7 +138,7 @@ def run(args) -> int:
               "not an optimum", file=sys.stderr)
     if plot_dir:
         with files.staged_dir(plot_dir) as stage:
-            n = common.computing(plots, stage, ps, res, out)
+            n = common.computing(plots, stage, ps, res, out, source=ps.path)
         out(f"wrote {n} figures to {plot_dir}")
     return 0 if res.converged else 1
 

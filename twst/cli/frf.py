@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..analysis.sets import set_label
 from ..core import description
 from ..core.compiled import MODELS
 from ..io import files, tables
@@ -46,8 +47,18 @@ def plot_curves(model, sets, varied, H, b):
         return [(o, H[0, :, a, b], units[o]) for a, o in enumerate(model.output_names) if units[o] != "N"], 1
     first = model.output_names[0]
     shown = min(len(sets), MAX_CURVES)
-    return [(f"{first}: {common.set_label(model, sets[s], varied)}", H[s, :, 0, b], units[first])
+    return [(f"{first}: {set_label(model, sets[s], varied)}", H[s, :, 0, b], units[first])
             for s in range(shown)], shown
+
+
+def end_note(i: int, n: int) -> str:
+    """'' for a peak inside the range; else say that the largest response is at
+    an end of the range (the range does not hold the peak)."""
+    if i == 0:
+        return "largest at the start of the range: no peak inside it"
+    if i == n - 1:
+        return "largest at the end of the range: no peak inside it"
+    return ""
 
 
 def run(args) -> int:
@@ -56,8 +67,8 @@ def run(args) -> int:
     if plot_target and not args.plot.lower().endswith(".png"):
         raise common.UsageError(f"--plot {args.plot}: expected a .png file name")
     ps = common.load(args.params)
-    model_name = args.model or ("twst6" if "vehicle" in ps.models else "twst2")
-    model = MODELS[model_name]
+    model = common.model_for(ps, args.model)
+    model_name = model.name
     length = ps.bump.get("length")
     w_max = description.frequency_range()["upper"]
     if args.speed_kmh:
@@ -92,15 +103,15 @@ def run(args) -> int:
     out = common.reporter(csv_target)
     b = ins.index(inp)
     first = model.output_names[0]
-    peak = omega[np.argmax(np.abs(H[:, :, 0, b]), axis=1)]
+    at = np.argmax(np.abs(H[:, :, 0, b]), axis=1)  # per set, the index of the largest response
     out(f"{model_name}: {len(sets)} parameter set(s), {len(omega)} frequencies {omega[0]:.4g}-{omega[-1]:.4g} rad/s, "
         f"input {inp}")
-    rows = [[s, common.set_label(model, p, varied), w]
-            + ([speed[int(np.argmax(np.abs(H[s, :, 0, b])))]] if speed is not None else [])
-            for s, (p, w) in enumerate(zip(sets, peak))]
+    rows = [[s, set_label(model, p, varied), omega[i]] + ([speed[i]] if speed is not None else [])
+            + [end_note(i, len(omega))] for s, (p, i) in enumerate(zip(sets, at))]
     cols = [("set", "", ""), ("parameters", "", ""), (f"peak of |{first}/{inp}|", "rad/s", ".2f")]
     if speed is not None:
         cols.append(("at speed", "km/h", ".1f"))
+    cols.append(("", "", ""))
     out(tables.text_table(cols, rows[:20]) + (f"\n... {len(rows) - 20} more sets in the CSV" if len(rows) > 20 else ""))
     if csv_target:
         files.write_text(csv_target, text)

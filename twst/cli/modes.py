@@ -3,13 +3,14 @@ modes of either model, for every parameter set of the file."""
 from __future__ import annotations
 
 import json
-import sys
 
+from ..analysis.sets import set_label
 from ..core.compiled import MODELS
 from ..io import files, tables
 from . import common
 
 MAX_PLOTTED_SETS = 4
+MAX_SETS = 20_000  # parameter sets of one run: about 20 s and under 1 GB with --json (a list of 20,000 objects)
 
 
 def _components(shape: dict, energy, units: dict) -> str:
@@ -33,12 +34,12 @@ def run(args) -> int:
     plot_dir = common.dir_target(args.plot, "--plot")
     ps = common.load(args.params)
     model = common.model_for(ps, args.model)
-    sets, varied = common.parameter_sets(ps, model)
-    m = common.computing(model.modes, sets)
+    sets, varied = common.parameter_sets(ps, model, max_sets=MAX_SETS, what="in one run of twst modes")
+    m = common.computing(model.modes, sets, source=ps.path)
     recs = records(model, sets, m)
     common.computing(tables.check_finite, [[d[k] for d in r["modes"] for k in ("f_undamped_hz", "f_n_hz",
                      "f_damped_hz", "damping_ratio")] for r in recs], "modes")
-    out = (lambda *a: print(*a, file=sys.stderr)) if args.json else print  # keep the JSON stream clean
+    out = common.reporter(json=args.json)  # keep the JSON stream clean
     if args.json:
         print(json.dumps(recs, indent=2))
     else:
@@ -47,7 +48,7 @@ def run(args) -> int:
         print("f_n = |lambda|/2pi, f_d = Im(lambda)/2pi, zeta = -Re(lambda)/|lambda| from the damped state matrix; "
               "an overdamped mode (zeta > 1) has f_d = 0")
         for s, p in enumerate(sets[:20]):
-            print(f"\nset {s}: {common.set_label(model, p, varied)}")
+            print(f"\nset {s}: {set_label(model, p, varied)}")
             rows = []
             for k, d in enumerate(recs[s]["modes"]):
                 kind = "overdamped" if m.overdamped[s, k] else ""

@@ -11,11 +11,11 @@ def run(args) -> int:
     from ..paper import design, ride, stability, study
     from ..render import report
     paper = common.computing(study.compute, ps, source=ps.path)
-    studies = {"paper": paper, "stability": common.computing(stability.compute, ps),
-               "design": common.computing(design.compute, ps)}
+    studies = {"paper": paper, "stability": common.computing(stability.compute, ps, source=ps.path),
+               "design": common.computing(design.compute, ps, source=ps.path)}
     if "corner" in ps.models:
-        studies["modes"] = common.computing(ride.modes_study, ps)
-        studies["ride"] = common.computing(ride.rough_road_study, ps, paper.sweep)
+        studies["modes"] = common.computing(ride.modes_study, ps, source=ps.path)
+        studies["ride"] = common.computing(ride.rough_road_study, ps, paper.sweep, source=ps.path)
     with files.staged_dir(out_dir) as stage:
         report.write(stage, studies)
     print(f"wrote {out_dir.path / 'index.html'}")

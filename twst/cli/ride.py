@@ -4,16 +4,16 @@ for every parameter set of the file and every speed."""
 from __future__ import annotations
 
 import json
-import sys
 
 import numpy as np
 
-from ..core import description
+from ..analysis.sets import set_label
 from ..core.compiled import MODELS
 from ..io import files, tables
 from . import common
 
 MAX_ROWS = 30  # printed; --csv and --json take any number
+MAX_POINTS = 200_000  # parameter sets x speeds of one run (the rows of the CSV, the objects of --json)
 MAX_PLOTTED_SETS = 6
 PSD_SPEEDS = 3  # speeds drawn in a PSD figure
 
@@ -39,14 +39,6 @@ def road_from(args):
                                 f"(class C is {iso8608.CLASS_GD0['C']:g})") from None
     road = common.computing(iso8608.Road, gd0, iso8608.WAVINESS, band)
     return road
-
-
-def speeds_from(text: str):
-    q = description.bump_quantities()["speed_kmh"]
-    speeds = common.parse_range(text, "--speed-kmh", "speeds", "km/h", q["upper"], allow_single=True)
-    if speeds.min() < q["lower"]:
-        raise common.UsageError(f"--speed-kmh {text}: speeds must be at least {q['lower']:g} km/h")
-    return speeds
 
 
 def csv_rows(res):
@@ -89,7 +81,7 @@ def summary_table(res, sets, varied) -> str:
     text = tables.text_table(cols, rows[:MAX_ROWS])
     if len(rows) > MAX_ROWS:
         text += f"\n... {len(rows) - MAX_ROWS} more rows (--csv or --json has them all)"
-    labels = [f"  set {s}: {common.set_label(model, p, varied)}" for s, p in enumerate(sets[:10])] if varied else []
+    labels = [f"  set {s}: {set_label(model, p, varied)}" for s, p in enumerate(sets[:10])] if varied else []
     if len(sets) > 10 and varied:
         labels.append(f"  ... {len(sets) - 10} more sets")
     return "\n".join(labels + [text])
@@ -111,7 +103,7 @@ def plots(stage, model, sets, res, varied, out) -> int:
     roads[mine] = res.road
     written = 0
     for s in range(shown):
-        label = common.set_label(model, sets[s], varied)
+        label = set_label(model, sets[s], varied)
         psds = {f"{res.speeds_kmh[v]:g} km/h": ride_mod.response_psd(model, sets[s], res.road, res.speeds_kmh[v], f)
                 for v in pick}
         draw.psd_figure(f, psds, res.wheels, f"{model.name}, {mine}: response PSDs ({label})", stage / f"psd_set{s}.png")
@@ -129,18 +121,19 @@ def run(args) -> int:
     if args.json and csv_target is not None and csv_target.kind == "stdout":
         raise common.UsageError("--json and --csv - both write to standard output; give --csv a file name")
     road = road_from(args)
-    speeds = speeds_from(args.speed_kmh)
+    speeds = common.bump_speeds(args.speed_kmh)
     ps = common.load(args.params)
     model = common.model_for(ps, args.model)
-    sets, varied = common.parameter_sets(ps, model)
+    sets, varied = common.parameter_sets(ps, model, max_sets=MAX_POINTS // len(speeds),
+                                         what=f"at {len(speeds):,} speed(s) ({MAX_POINTS:,} sets x speeds in "
+                                              "one run of twst ride)")
     from ..analysis import ride as ride_mod
-    res = common.computing(ride_mod.ride, model, sets, road, speeds)
+    res = common.computing(ride_mod.ride, model, sets, road, speeds, source=ps.path)
     recs = res.records()
     common.computing(tables.check_finite, [[r["a_w_m_s2"], r["body_accel_rms_m_s2"]] + [x for w in r["wheels"].values()
-                                           for x in w.values()] for r in recs], "ride")
-    text = common.computing(tables.csv_text, *csv_rows(res)) if csv_target else None
-    to_stdout = args.json or (csv_target is not None and csv_target.kind == "stdout")
-    out = (lambda *a: print(*a, file=sys.stderr)) if to_stdout else print  # keep a data stream clean
+                                           for x in w.values()] for r in recs], "ride", source=ps.path)
+    text = common.computing(tables.csv_text, *csv_rows(res), source=ps.path) if csv_target else None
+    out = common.reporter(csv_target, json=args.json)  # keep a data stream clean
     if args.json:
         print(json.dumps(recs, indent=2))
     else:
@@ -149,8 +142,8 @@ def run(args) -> int:
         out(f"{model.name} on ISO 8608 {road.label} (Gd(n0) = {road.gd0:.4g} m^3, w = {road.waviness:g}, "
             f"{road.band[0]:g}-{road.band[1]:g} cycles/m; {tracks}): {len(sets)} parameter set(s), "
             f"{len(speeds)} speed(s)")
-        out(f"integration: {res.frequencies:,} frequencies in {res.panels} Gauss-Kronrod panels, {res.passes} FRF "
-            f"call(s), {res.band_hz[0]:.3g}-{res.band_hz[1]:.4g} Hz; estimated relative error of every RMS figure "
+        out(f"integration: {res.frequencies:,} frequencies in {res.panels} Gauss-Kronrod panels, {res.passes} "
+            f"pass(es), {res.band_hz[0]:.3g}-{res.band_hz[1]:.4g} Hz; estimated relative error of every RMS figure "
             f"<= {res.max_rel_error:.1e} (tolerance {ride_mod.RTOL:g})")
         out("sF/Fs: RMS dynamic tyre load / static load; P(lift-off) = Phi(-Fs/sF), Gaussian")
         out(summary_table(res, sets, varied))

@@ -3,11 +3,11 @@ from __future__ import annotations
 
 import json
 
-import numpy as np
-
 from ..io import files, tables
 from . import common
-from .crossing import add_common, load_model_and_bump, speed_limits
+from .crossing import add_common, load_model_and_bump
+
+MAX_CROSSINGS = 20_000  # parameter sets x speeds of one run (each a crossing: about 1 ms to 10 ms)
 
 HELP = ("stability over one bump for every parameter set of the file and every speed: peak roll, time in the "
         "air, smallest lift-off lateral acceleration (roll is positive when the left side rises)")
@@ -42,21 +42,15 @@ def run(args) -> int:
     plot_dir = common.dir_target(args.plot, "--plot")
     if args.json and csv_target and csv_target.kind == "stdout":
         raise common.UsageError("--json and --csv -: only one of them can use standard output")
-    lo, hi = speed_limits()
-    speeds = common.parse_range(args.speed_kmh, "--speed-kmh", "speeds", "km/h", hi, allow_single=True)
-    if speeds[0] < lo:
-        raise common.UsageError(f"--speed-kmh {args.speed_kmh}: speeds below {lo:g} km/h")
-    if len(speeds) > 2000:
-        raise common.UsageError(f"--speed-kmh {args.speed_kmh}: at most 2,000 speeds")
-    model, ps, sets, varied, height, length = load_model_and_bump(args, "twst stability")
-    if len(sets) * len(speeds) > 20000:
-        raise common.UsageError(f"{ps.path}: {len(sets)} parameter sets x {len(speeds)} speeds: at most 20,000 "
-                                "crossings per call")
+    speeds = common.bump_speeds(args.speed_kmh)
+    model, ps, sets, varied, height, length = load_model_and_bump(
+        args, "twst stability", max_sets=MAX_CROSSINGS // len(speeds),
+        what=f"at {len(speeds):,} speed(s) ({MAX_CROSSINGS:,} crossings, sets x speeds, in one run)")
     from ..analysis import stability
     st = common.computing(stability.stability, model, sets, varied, args.road, height, length, speeds,
-                          duration=args.duration)
+                          duration=args.duration, source=ps.path)
     header, table = rows(model, st)
-    common.computing(tables.check_finite, [v for r in table for v in r], "stability figures")
+    common.computing(tables.check_finite, [v for r in table for v in r], "stability figures", source=ps.path)
     text = tables.csv_text(header, table) if csv_target else None
     out = common.reporter(csv_target) if not args.json else (lambda *a: None)
     if args.json:

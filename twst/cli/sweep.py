@@ -4,13 +4,20 @@ from __future__ import annotations
 from ..io import files, tables
 from . import common
 
+MAX_POINTS = 200_000  # frequencies x parameter sets of one run (each a row of dicts: about 3 KB with its text)
+
 
 def run(args) -> int:
     csv_target = common.file_target(args.csv, "--csv")
     plot_dir = common.dir_target(args.plot, "--plot")
     ps = common.load(args.params)
-    from ..analysis import sweep
+    from ..analysis import sets, sweep
     from ..paper import claims
+    n_sets = common.computing(sets.count, sweep.TWST2, ps, source=ps.path)
+    n_omega = len(common.computing(sweep.excitation, ps, source=ps.path))
+    if n_sets * n_omega > MAX_POINTS:
+        raise common.UsageError(f"{ps.path}: {n_sets:,} parameter sets x {n_omega} frequencies = "
+                                f"{n_sets * n_omega:,} points; twst sweep takes at most {MAX_POINTS:,}")
     sw = common.computing(sweep.sweep, ps, source=ps.path)
     columns = sweep.CSV_COLUMNS + tuple(c for c in sweep.EXTRA_COLUMNS if c in sw.rows[0])
     text = common.computing(tables.csv_text, columns, sw.rows, source=ps.path) if csv_target else None

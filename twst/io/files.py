@@ -129,6 +129,8 @@ def file_target(arg: str) -> FileTarget:
         if not os.access(arg, os.W_OK):
             raise OutputError(f"{arg}: cannot be written (permission denied)")
         return FileTarget(arg, Path(arg), "special")
+    if os.path.basename(arg) in ("", ".", ".."):  # 'out/', 'out/.': a folder, even one that does not exist yet
+        raise OutputError(f"{arg}: names a folder, expected a file name")
     real = Path(os.path.realpath(arg))
     if real.is_dir():
         raise OutputError(f"{arg}: is a directory, expected a file name")
