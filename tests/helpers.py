@@ -1,7 +1,9 @@
 """What several test files need, written once: an independent solution of the
 2-DOF rear corner, plausible parameter sets by name, the twst command."""
+import re
 import subprocess
 import sys
+from pathlib import Path
 
 import numpy as np
 
@@ -92,3 +94,26 @@ def one_error_line(r) -> str:
     lines = r.stderr.strip().splitlines()
     assert len(lines) == 1, r.stderr
     return lines[0]
+
+
+def planned_checks(path) -> int:
+    """The checks a complete run of a C caller in tests/c/ makes, read from its
+    source: each expect() call once, each use of a macro that makes checks as
+    many times as its body makes them (the callers keep no check inside a
+    loop, so the text says how many run)."""
+    text = re.sub(r"/\*.*?\*/", "", Path(path).read_text(encoding="utf-8"), flags=re.S)
+    text = re.sub(r"//[^\n]*", "", text)
+    weight = {"expect": 1}
+    outside = []
+    lines = iter(text.splitlines())
+    for line in lines:
+        m = re.match(r"\s*#\s*define\s+(\w+)\(", line)
+        if not m:
+            outside.append(line)
+            continue
+        body = line
+        while body.endswith("\\"):
+            body = body[:-1] + next(lines)
+        weight[m.group(1)] = sum(w * len(re.findall(rf"\b{name}\(", body[m.end():])) for name, w in weight.items())
+    rest = "\n".join(outside)
+    return sum(w * len(re.findall(rf"\b{name}\(", rest)) for name, w in weight.items())

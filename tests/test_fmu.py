@@ -25,7 +25,7 @@ import numpy as np
 import pytest
 
 from conftest import ROOT
-from helpers import run_twst
+from helpers import planned_checks, run_twst
 
 CC = shutil.which("cc") or shutil.which("gcc")
 
@@ -412,7 +412,7 @@ def test_a_c_importer_drives_the_fmu_under_address_sanitizer(fmus, tmp_path):
     assert r.returncode == 0, r.stdout + r.stderr
     got = dict(line.split() for line in r.stdout.splitlines() if re.match(r"^(cs|me)_\w+ \S+$", line))
     passed, failed = (int(w) for w in r.stdout.split()[-4::2])
-    assert failed == 0 and passed > 80, r.stdout
+    assert failed == 0 and passed == planned_checks(ROOT / "tests" / "c" / "test_fmu_driver.c"), r.stdout
     assert int(got["me_events"]) == 2, r.stdout
     for kind, tol in (("me", ME_RTOL), ("cs", CS_RTOL)):
         assert rel(float(got[f"{kind}_peak_roll_deg"]), fig.peak_roll_deg) < tol, (kind, got)

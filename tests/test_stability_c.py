@@ -6,6 +6,7 @@ import shutil
 import subprocess
 
 from conftest import ROOT
+from helpers import planned_checks
 
 CC = shutil.which("cc") or shutil.which("gcc")
 
@@ -22,6 +23,4 @@ def test_ode_caller_under_sanitizers(tmp_path):
                                 UBSAN_OPTIONS="print_stacktrace=1"))
     assert r.returncode == 0, r.stdout + r.stderr
     passed, failed = (int(w) for w in r.stdout.split()[-4::2])
-    # every check in the caller ran (each expect() call once; the definition is the one more occurrence)
-    checks = (ROOT / "tests" / "c" / "test_ode.c").read_text().count("expect(") - 1
-    assert failed == 0 and passed == checks, r.stdout
+    assert failed == 0 and passed == planned_checks(ROOT / "tests" / "c" / "test_ode.c"), r.stdout  # every check ran

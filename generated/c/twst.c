@@ -1,6 +1,6 @@
 /*
  * generated — do not edit.  Written by `make derive` (python -m derive generate)
- * from template c/twst.c.jinja; source hash 203a35964f19832b
+ * from template c/twst.c.jinja; source hash 554dd01e12a4a259
  * (SHA-256 of derive/ and the pinned generator versions).
  * Operation counts per kernel, before CSE (every temporary expanded) -> after CSE (as emitted):
  *   twst6_mck                  81 ->     56
@@ -102,48 +102,36 @@ static void twst_copy(size_t n, const double *from, double *to)
     for (i = 0; i < n; ++i) to[i] = from[i];
 }
 
+/* The rules of one parameter value, in this order (the first that fails decides the code): finite;
+ * a mass, inertia, stiffness or length (positive = 1) > 0, a damping coefficient (positive = 0) >= 0;
+ * within [lower, upper], the physical range of the model data. */
+static int twst_check_value(double v, int positive, double lower, double upper)
+{
+    if (!isfinite(v)) return TWST_ERR_NONFINITE;
+    if (positive && !(v > 0.0)) return TWST_ERR_NONPOSITIVE;
+    if (!positive && v < 0.0) return TWST_ERR_NEGATIVE;
+    if (v < lower || v > upper) return TWST_ERR_RANGE;
+    return TWST_OK;
+}
+
 /* ==================================================================== twst6 */
 
-/* Parameter rules, from the model data: finite; masses, inertias, stiffnesses
- * and lengths positive, damping non-negative; inside the physical range. */
+/* Parameter rules, from the model data: every value of p in index order by twst_check_value. */
 static int twst6_check_p(const double *p)
 {
-    if (!isfinite(p[0])) return TWST_ERR_NONFINITE;
-    if (!(p[0] > 0.0)) return TWST_ERR_NONPOSITIVE;
-    if (p[0] < TWST6_P_M1_MIN || p[0] > TWST6_P_M1_MAX) return TWST_ERR_RANGE;
-    if (!isfinite(p[1])) return TWST_ERR_NONFINITE;
-    if (!(p[1] > 0.0)) return TWST_ERR_NONPOSITIVE;
-    if (p[1] < TWST6_P_M2_MIN || p[1] > TWST6_P_M2_MAX) return TWST_ERR_RANGE;
-    if (!isfinite(p[2])) return TWST_ERR_NONFINITE;
-    if (!(p[2] > 0.0)) return TWST_ERR_NONPOSITIVE;
-    if (p[2] < TWST6_P_IXX_MIN || p[2] > TWST6_P_IXX_MAX) return TWST_ERR_RANGE;
-    if (!isfinite(p[3])) return TWST_ERR_NONFINITE;
-    if (!(p[3] > 0.0)) return TWST_ERR_NONPOSITIVE;
-    if (p[3] < TWST6_P_IYY_MIN || p[3] > TWST6_P_IYY_MAX) return TWST_ERR_RANGE;
-    if (!isfinite(p[4])) return TWST_ERR_NONFINITE;
-    if (!(p[4] > 0.0)) return TWST_ERR_NONPOSITIVE;
-    if (p[4] < TWST6_P_K1_MIN || p[4] > TWST6_P_K1_MAX) return TWST_ERR_RANGE;
-    if (!isfinite(p[5])) return TWST_ERR_NONFINITE;
-    if (!(p[5] > 0.0)) return TWST_ERR_NONPOSITIVE;
-    if (p[5] < TWST6_P_K2_MIN || p[5] > TWST6_P_K2_MAX) return TWST_ERR_RANGE;
-    if (!isfinite(p[6])) return TWST_ERR_NONFINITE;
-    if (!(p[6] > 0.0)) return TWST_ERR_NONPOSITIVE;
-    if (p[6] < TWST6_P_K3_MIN || p[6] > TWST6_P_K3_MAX) return TWST_ERR_RANGE;
-    if (!isfinite(p[7])) return TWST_ERR_NONFINITE;
-    if (p[7] < 0.0) return TWST_ERR_NEGATIVE;
-    if (p[7] < TWST6_P_C1_MIN || p[7] > TWST6_P_C1_MAX) return TWST_ERR_RANGE;
-    if (!isfinite(p[8])) return TWST_ERR_NONFINITE;
-    if (p[8] < 0.0) return TWST_ERR_NEGATIVE;
-    if (p[8] < TWST6_P_C2_MIN || p[8] > TWST6_P_C2_MAX) return TWST_ERR_RANGE;
-    if (!isfinite(p[9])) return TWST_ERR_NONFINITE;
-    if (!(p[9] > 0.0)) return TWST_ERR_NONPOSITIVE;
-    if (p[9] < TWST6_P_L1_MIN || p[9] > TWST6_P_L1_MAX) return TWST_ERR_RANGE;
-    if (!isfinite(p[10])) return TWST_ERR_NONFINITE;
-    if (!(p[10] > 0.0)) return TWST_ERR_NONPOSITIVE;
-    if (p[10] < TWST6_P_L2_MIN || p[10] > TWST6_P_L2_MAX) return TWST_ERR_RANGE;
-    if (!isfinite(p[11])) return TWST_ERR_NONFINITE;
-    if (!(p[11] > 0.0)) return TWST_ERR_NONPOSITIVE;
-    if (p[11] < TWST6_P_B_MIN || p[11] > TWST6_P_B_MAX) return TWST_ERR_RANGE;
+    int rc;
+    if ((rc = twst_check_value(p[0], 1, TWST6_P_M1_MIN, TWST6_P_M1_MAX)) != TWST_OK) return rc;
+    if ((rc = twst_check_value(p[1], 1, TWST6_P_M2_MIN, TWST6_P_M2_MAX)) != TWST_OK) return rc;
+    if ((rc = twst_check_value(p[2], 1, TWST6_P_IXX_MIN, TWST6_P_IXX_MAX)) != TWST_OK) return rc;
+    if ((rc = twst_check_value(p[3], 1, TWST6_P_IYY_MIN, TWST6_P_IYY_MAX)) != TWST_OK) return rc;
+    if ((rc = twst_check_value(p[4], 1, TWST6_P_K1_MIN, TWST6_P_K1_MAX)) != TWST_OK) return rc;
+    if ((rc = twst_check_value(p[5], 1, TWST6_P_K2_MIN, TWST6_P_K2_MAX)) != TWST_OK) return rc;
+    if ((rc = twst_check_value(p[6], 1, TWST6_P_K3_MIN, TWST6_P_K3_MAX)) != TWST_OK) return rc;
+    if ((rc = twst_check_value(p[7], 0, TWST6_P_C1_MIN, TWST6_P_C1_MAX)) != TWST_OK) return rc;
+    if ((rc = twst_check_value(p[8], 0, TWST6_P_C2_MIN, TWST6_P_C2_MAX)) != TWST_OK) return rc;
+    if ((rc = twst_check_value(p[9], 1, TWST6_P_L1_MIN, TWST6_P_L1_MAX)) != TWST_OK) return rc;
+    if ((rc = twst_check_value(p[10], 1, TWST6_P_L2_MIN, TWST6_P_L2_MAX)) != TWST_OK) return rc;
+    if ((rc = twst_check_value(p[11], 1, TWST6_P_B_MIN, TWST6_P_B_MAX)) != TWST_OK) return rc;
     return TWST_OK;
 }
 
@@ -6520,25 +6508,15 @@ int twst6_frf_out_dp_n(const double *p, size_t n, const double *omega, double *d
 
 /* ==================================================================== twst2 */
 
-/* Parameter rules, from the model data: finite; masses, inertias, stiffnesses
- * and lengths positive, damping non-negative; inside the physical range. */
+/* Parameter rules, from the model data: every value of p in index order by twst_check_value. */
 static int twst2_check_p(const double *p)
 {
-    if (!isfinite(p[0])) return TWST_ERR_NONFINITE;
-    if (!(p[0] > 0.0)) return TWST_ERR_NONPOSITIVE;
-    if (p[0] < TWST2_P_M1_MIN || p[0] > TWST2_P_M1_MAX) return TWST_ERR_RANGE;
-    if (!isfinite(p[1])) return TWST_ERR_NONFINITE;
-    if (!(p[1] > 0.0)) return TWST_ERR_NONPOSITIVE;
-    if (p[1] < TWST2_P_M2_MIN || p[1] > TWST2_P_M2_MAX) return TWST_ERR_RANGE;
-    if (!isfinite(p[2])) return TWST_ERR_NONFINITE;
-    if (!(p[2] > 0.0)) return TWST_ERR_NONPOSITIVE;
-    if (p[2] < TWST2_P_K1_MIN || p[2] > TWST2_P_K1_MAX) return TWST_ERR_RANGE;
-    if (!isfinite(p[3])) return TWST_ERR_NONFINITE;
-    if (!(p[3] > 0.0)) return TWST_ERR_NONPOSITIVE;
-    if (p[3] < TWST2_P_K2_MIN || p[3] > TWST2_P_K2_MAX) return TWST_ERR_RANGE;
-    if (!isfinite(p[4])) return TWST_ERR_NONFINITE;
-    if (p[4] < 0.0) return TWST_ERR_NEGATIVE;
-    if (p[4] < TWST2_P_C_MIN || p[4] > TWST2_P_C_MAX) return TWST_ERR_RANGE;
+    int rc;
+    if ((rc = twst_check_value(p[0], 1, TWST2_P_M1_MIN, TWST2_P_M1_MAX)) != TWST_OK) return rc;
+    if ((rc = twst_check_value(p[1], 1, TWST2_P_M2_MIN, TWST2_P_M2_MAX)) != TWST_OK) return rc;
+    if ((rc = twst_check_value(p[2], 1, TWST2_P_K1_MIN, TWST2_P_K1_MAX)) != TWST_OK) return rc;
+    if ((rc = twst_check_value(p[3], 1, TWST2_P_K2_MIN, TWST2_P_K2_MAX)) != TWST_OK) return rc;
+    if ((rc = twst_check_value(p[4], 0, TWST2_P_C_MIN, TWST2_P_C_MAX)) != TWST_OK) return rc;
     return TWST_OK;
 }
 

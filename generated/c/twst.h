@@ -1,6 +1,6 @@
 /*
  * generated — do not edit.  Written by `make derive` (python -m derive generate)
- * from template c/twst.h.jinja; source hash 203a35964f19832b
+ * from template c/twst.h.jinja; source hash 554dd01e12a4a259
  * (SHA-256 of derive/ and the pinned generator versions).
  * Operation counts per kernel, before CSE (every temporary expanded) -> after CSE (as emitted):
  *   twst6_mck                  81 ->     56
@@ -82,7 +82,7 @@ extern "C" {
 #define TWST_VERSION_MINOR 2
 #define TWST_VERSION_PATCH 0
 #define TWST_VERSION "0.2.0"
-#define TWST_SOURCE_HASH "203a35964f19832b"
+#define TWST_SOURCE_HASH "554dd01e12a4a259"
 
 /* ---- error codes ------------------------------------------------------ */
 #define TWST_OK                  0  /* success */

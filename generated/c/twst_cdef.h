@@ -1,6 +1,6 @@
 /*
  * generated — do not edit.  Written by `make derive` (python -m derive generate)
- * from template c/twst_cdef.h.jinja; source hash 203a35964f19832b
+ * from template c/twst_cdef.h.jinja; source hash 554dd01e12a4a259
  * (SHA-256 of derive/ and the pinned generator versions).
 
  *

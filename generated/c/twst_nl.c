@@ -1,6 +1,6 @@
 /*
  * generated — do not edit.  Written by `make derive` (python -m derive generate)
- * from template c/twst_nl.c.jinja; source hash 203a35964f19832b
+ * from template c/twst_nl.c.jinja; source hash 554dd01e12a4a259
  * (SHA-256 of derive/ and the pinned generator versions).
  * Operation counts per kernel, before CSE (every temporary expanded) -> after CSE (as emitted):
  *   twst6nl_rhs               713 ->    315
@@ -24,19 +24,39 @@
 
 #include <math.h>
 
-/* 1 if every x[i] is finite. */
+/* 1 if every x[i] is finite.  x - x is 0 for a finite x and NaN for NaN or
+ * inf; four independent sums and no early exit let the compiler vectorize. */
 static int twst_nl_finite(size_t n, const double *x)
 {
+    double a0 = 0.0, a1 = 0.0, a2 = 0.0, a3 = 0.0;
+    const size_t whole = n - n % 4u;
     size_t i;
-    for (i = 0; i < n; ++i)
-        if (!isfinite(x[i])) return 0;
-    return 1;
+    for (i = 0; i < whole; i += 4) {
+        a0 += x[i] - x[i];
+        a1 += x[i + 1] - x[i + 1];
+        a2 += x[i + 2] - x[i + 2];
+        a3 += x[i + 3] - x[i + 3];
+    }
+    for (i = whole; i < n; ++i) a0 += x[i] - x[i];
+    return (a0 + a1) + (a2 + a3) == 0.0;
 }
 
 static void twst_nl_copy(size_t n, const double *from, double *to)
 {
     size_t i;
     for (i = 0; i < n; ++i) to[i] = from[i];
+}
+
+/* The rules of one parameter value, in this order (the first that fails decides the code): finite;
+ * a mass, inertia, stiffness or length (positive = 1) > 0, a damping coefficient (positive = 0) >= 0;
+ * within [lower, upper], the physical range of the model data. */
+static int twst_nl_check_value(double v, int positive, double lower, double upper)
+{
+    if (!isfinite(v)) return TWST_ERR_NONFINITE;
+    if (positive && !(v > 0.0)) return TWST_ERR_NONPOSITIVE;
+    if (!positive && v < 0.0) return TWST_ERR_NEGATIVE;
+    if (v < lower || v > upper) return TWST_ERR_RANGE;
+    return TWST_OK;
 }
 
 /* ==================================================================== roads */
@@ -130,14 +150,6 @@ static int twst_ode_check_options(const twst_ode_options *o)
         (o->bilateral != 0 && o->bilateral != 1))
         return TWST_ERR_OPTIONS;
     return TWST_OK;
-}
-
-static int twst_ode_all_finite(size_t n, const double *x)
-{
-    size_t i;
-    for (i = 0; i < n; ++i)
-        if (!isfinite(x[i])) return 0;
-    return 1;
 }
 
 static int twst_ode_f(twst_ode *s, double t, const double *x, double *xdot)
@@ -380,7 +392,7 @@ int twst_ode_step(twst_ode *s, double t_stop)
         rejected = 1;
         h_proposed = h / fmin(1.0 / TWST_ODE_FAC_MIN, fac11 / TWST_ODE_SAFE);
     }
-    if (!twst_ode_all_finite(s->nx, xn)) return TWST_ERR_RESULT;
+    if (!twst_nl_finite(s->nx, xn)) return TWST_ERR_RESULT;
     /* accepted: the next step, and the dense output over this one */
     s->facold = fmax(errn, 1e-4);
     {
@@ -468,49 +480,23 @@ static int twst_ode_run(twst_ode *s, size_t n, const double *t, double *x, size_
 
 /* ==================================================================== twst6nl */
 
-/* Parameter rules, from the model data: finite; masses, inertias, stiffnesses
- * and lengths positive, damping non-negative; inside the physical range. */
+/* Parameter rules, from the model data: every value of p in index order by twst_nl_check_value. */
 static int twst6nl_check_p(const double *p)
 {
-    if (!isfinite(p[0])) return TWST_ERR_NONFINITE;
-    if (!(p[0] > 0.0)) return TWST_ERR_NONPOSITIVE;
-    if (p[0] < TWST6NL_P_M1_MIN || p[0] > TWST6NL_P_M1_MAX) return TWST_ERR_RANGE;
-    if (!isfinite(p[1])) return TWST_ERR_NONFINITE;
-    if (!(p[1] > 0.0)) return TWST_ERR_NONPOSITIVE;
-    if (p[1] < TWST6NL_P_M2_MIN || p[1] > TWST6NL_P_M2_MAX) return TWST_ERR_RANGE;
-    if (!isfinite(p[2])) return TWST_ERR_NONFINITE;
-    if (!(p[2] > 0.0)) return TWST_ERR_NONPOSITIVE;
-    if (p[2] < TWST6NL_P_IXX_MIN || p[2] > TWST6NL_P_IXX_MAX) return TWST_ERR_RANGE;
-    if (!isfinite(p[3])) return TWST_ERR_NONFINITE;
-    if (!(p[3] > 0.0)) return TWST_ERR_NONPOSITIVE;
-    if (p[3] < TWST6NL_P_IYY_MIN || p[3] > TWST6NL_P_IYY_MAX) return TWST_ERR_RANGE;
-    if (!isfinite(p[4])) return TWST_ERR_NONFINITE;
-    if (!(p[4] > 0.0)) return TWST_ERR_NONPOSITIVE;
-    if (p[4] < TWST6NL_P_K1_MIN || p[4] > TWST6NL_P_K1_MAX) return TWST_ERR_RANGE;
-    if (!isfinite(p[5])) return TWST_ERR_NONFINITE;
-    if (!(p[5] > 0.0)) return TWST_ERR_NONPOSITIVE;
-    if (p[5] < TWST6NL_P_K2_MIN || p[5] > TWST6NL_P_K2_MAX) return TWST_ERR_RANGE;
-    if (!isfinite(p[6])) return TWST_ERR_NONFINITE;
-    if (!(p[6] > 0.0)) return TWST_ERR_NONPOSITIVE;
-    if (p[6] < TWST6NL_P_K3_MIN || p[6] > TWST6NL_P_K3_MAX) return TWST_ERR_RANGE;
-    if (!isfinite(p[7])) return TWST_ERR_NONFINITE;
-    if (p[7] < 0.0) return TWST_ERR_NEGATIVE;
-    if (p[7] < TWST6NL_P_C1_MIN || p[7] > TWST6NL_P_C1_MAX) return TWST_ERR_RANGE;
-    if (!isfinite(p[8])) return TWST_ERR_NONFINITE;
-    if (p[8] < 0.0) return TWST_ERR_NEGATIVE;
-    if (p[8] < TWST6NL_P_C2_MIN || p[8] > TWST6NL_P_C2_MAX) return TWST_ERR_RANGE;
-    if (!isfinite(p[9])) return TWST_ERR_NONFINITE;
-    if (!(p[9] > 0.0)) return TWST_ERR_NONPOSITIVE;
-    if (p[9] < TWST6NL_P_L1_MIN || p[9] > TWST6NL_P_L1_MAX) return TWST_ERR_RANGE;
-    if (!isfinite(p[10])) return TWST_ERR_NONFINITE;
-    if (!(p[10] > 0.0)) return TWST_ERR_NONPOSITIVE;
-    if (p[10] < TWST6NL_P_L2_MIN || p[10] > TWST6NL_P_L2_MAX) return TWST_ERR_RANGE;
-    if (!isfinite(p[11])) return TWST_ERR_NONFINITE;
-    if (!(p[11] > 0.0)) return TWST_ERR_NONPOSITIVE;
-    if (p[11] < TWST6NL_P_B_MIN || p[11] > TWST6NL_P_B_MAX) return TWST_ERR_RANGE;
-    if (!isfinite(p[12])) return TWST_ERR_NONFINITE;
-    if (!(p[12] > 0.0)) return TWST_ERR_NONPOSITIVE;
-    if (p[12] < TWST6NL_P_H_MIN || p[12] > TWST6NL_P_H_MAX) return TWST_ERR_RANGE;
+    int rc;
+    if ((rc = twst_nl_check_value(p[0], 1, TWST6NL_P_M1_MIN, TWST6NL_P_M1_MAX)) != TWST_OK) return rc;
+    if ((rc = twst_nl_check_value(p[1], 1, TWST6NL_P_M2_MIN, TWST6NL_P_M2_MAX)) != TWST_OK) return rc;
+    if ((rc = twst_nl_check_value(p[2], 1, TWST6NL_P_IXX_MIN, TWST6NL_P_IXX_MAX)) != TWST_OK) return rc;
+    if ((rc = twst_nl_check_value(p[3], 1, TWST6NL_P_IYY_MIN, TWST6NL_P_IYY_MAX)) != TWST_OK) return rc;
+    if ((rc = twst_nl_check_value(p[4], 1, TWST6NL_P_K1_MIN, TWST6NL_P_K1_MAX)) != TWST_OK) return rc;
+    if ((rc = twst_nl_check_value(p[5], 1, TWST6NL_P_K2_MIN, TWST6NL_P_K2_MAX)) != TWST_OK) return rc;
+    if ((rc = twst_nl_check_value(p[6], 1, TWST6NL_P_K3_MIN, TWST6NL_P_K3_MAX)) != TWST_OK) return rc;
+    if ((rc = twst_nl_check_value(p[7], 0, TWST6NL_P_C1_MIN, TWST6NL_P_C1_MAX)) != TWST_OK) return rc;
+    if ((rc = twst_nl_check_value(p[8], 0, TWST6NL_P_C2_MIN, TWST6NL_P_C2_MAX)) != TWST_OK) return rc;
+    if ((rc = twst_nl_check_value(p[9], 1, TWST6NL_P_L1_MIN, TWST6NL_P_L1_MAX)) != TWST_OK) return rc;
+    if ((rc = twst_nl_check_value(p[10], 1, TWST6NL_P_L2_MIN, TWST6NL_P_L2_MAX)) != TWST_OK) return rc;
+    if ((rc = twst_nl_check_value(p[11], 1, TWST6NL_P_B_MIN, TWST6NL_P_B_MAX)) != TWST_OK) return rc;
+    if ((rc = twst_nl_check_value(p[12], 1, TWST6NL_P_H_MIN, TWST6NL_P_H_MAX)) != TWST_OK) return rc;
     return TWST_OK;
 }
 
@@ -1372,25 +1358,15 @@ int twst6nl_simulate(const double *p, const twst_road *road, const twst_ode_opti
 
 /* ==================================================================== twst2nl */
 
-/* Parameter rules, from the model data: finite; masses, inertias, stiffnesses
- * and lengths positive, damping non-negative; inside the physical range. */
+/* Parameter rules, from the model data: every value of p in index order by twst_nl_check_value. */
 static int twst2nl_check_p(const double *p)
 {
-    if (!isfinite(p[0])) return TWST_ERR_NONFINITE;
-    if (!(p[0] > 0.0)) return TWST_ERR_NONPOSITIVE;
-    if (p[0] < TWST2NL_P_M1_MIN || p[0] > TWST2NL_P_M1_MAX) return TWST_ERR_RANGE;
-    if (!isfinite(p[1])) return TWST_ERR_NONFINITE;
-    if (!(p[1] > 0.0)) return TWST_ERR_NONPOSITIVE;
-    if (p[1] < TWST2NL_P_M2_MIN || p[1] > TWST2NL_P_M2_MAX) return TWST_ERR_RANGE;
-    if (!isfinite(p[2])) return TWST_ERR_NONFINITE;
-    if (!(p[2] > 0.0)) return TWST_ERR_NONPOSITIVE;
-    if (p[2] < TWST2NL_P_K1_MIN || p[2] > TWST2NL_P_K1_MAX) return TWST_ERR_RANGE;
-    if (!isfinite(p[3])) return TWST_ERR_NONFINITE;
-    if (!(p[3] > 0.0)) return TWST_ERR_NONPOSITIVE;
-    if (p[3] < TWST2NL_P_K2_MIN || p[3] > TWST2NL_P_K2_MAX) return TWST_ERR_RANGE;
-    if (!isfinite(p[4])) return TWST_ERR_NONFINITE;
-    if (p[4] < 0.0) return TWST_ERR_NEGATIVE;
-    if (p[4] < TWST2NL_P_C_MIN || p[4] > TWST2NL_P_C_MAX) return TWST_ERR_RANGE;
+    int rc;
+    if ((rc = twst_nl_check_value(p[0], 1, TWST2NL_P_M1_MIN, TWST2NL_P_M1_MAX)) != TWST_OK) return rc;
+    if ((rc = twst_nl_check_value(p[1], 1, TWST2NL_P_M2_MIN, TWST2NL_P_M2_MAX)) != TWST_OK) return rc;
+    if ((rc = twst_nl_check_value(p[2], 1, TWST2NL_P_K1_MIN, TWST2NL_P_K1_MAX)) != TWST_OK) return rc;
+    if ((rc = twst_nl_check_value(p[3], 1, TWST2NL_P_K2_MIN, TWST2NL_P_K2_MAX)) != TWST_OK) return rc;
+    if ((rc = twst_nl_check_value(p[4], 0, TWST2NL_P_C_MIN, TWST2NL_P_C_MAX)) != TWST_OK) return rc;
     return TWST_OK;
 }
 

@@ -1,6 +1,6 @@
 /*
  * generated — do not edit.  Written by `make derive` (python -m derive generate)
- * from template fmu/fmi2_functions.c.jinja; source hash 203a35964f19832b
+ * from template fmu/fmi2_functions.c.jinja; source hash 554dd01e12a4a259
  * (SHA-256 of derive/ and the pinned generator versions).
  */
 /* The FMI 2.0 interface of a twst model, Model Exchange and Co-Simulation in one shared library (the
@@ -118,21 +118,22 @@ typedef struct {
 
 /* ---------------------------------------------------------------- helpers */
 
+/* twst_strerror's texts (the library's twst.c is not part of an FMU) */
 static const char *fmu_strerror(int code)
 {
     switch (code) {
-    case 0: return "success";
-    case 1: return "a required pointer argument is NULL";
-    case 2: return "a parameter or frequency is NaN or infinite";
-    case 3: return "a mass, inertia, stiffness or length is not positive";
-    case 4: return "a damping coefficient is negative";
-    case 5: return "a frequency is negative";
-    case 6: return "a parameter or frequency is outside its physical range";
-    case 7: return "the result is not finite (an undamped model exactly at a frequency where the solution divides by zero, such as a natural frequency)";
-    case 8: return "output times are not finite and non-decreasing, or a time is outside the solver's last step";
-    case 9: return "an integrator option or road description is out of range";
-    case 10: return "the integrator needed more steps than allowed or its step size fell to round-off";
-    case 11: return "more contact changes than the event buffer holds";
+    case TWST_OK: return "success";
+    case TWST_ERR_NULL: return "a required pointer argument is NULL";
+    case TWST_ERR_NONFINITE: return "a parameter or frequency is NaN or infinite";
+    case TWST_ERR_NONPOSITIVE: return "a mass, inertia, stiffness or length is not positive";
+    case TWST_ERR_NEGATIVE: return "a damping coefficient is negative";
+    case TWST_ERR_NEGATIVE_OMEGA: return "a frequency is negative";
+    case TWST_ERR_RANGE: return "a parameter or frequency is outside its physical range";
+    case TWST_ERR_RESULT: return "the result is not finite (an undamped model exactly at a frequency where the solution divides by zero, such as a natural frequency)";
+    case TWST_ERR_TIMES: return "output times are not finite and non-decreasing, or a time is outside the solver's last step";
+    case TWST_ERR_OPTIONS: return "an integrator option or road description is out of range";
+    case TWST_ERR_STEPS: return "the integrator needed more steps than allowed or its step size fell to round-off";
+    case TWST_ERR_EVENTS: return "more contact changes than the event buffer holds";
     default: return "unknown error";
     }
 }
@@ -234,15 +235,27 @@ static int fmu_defaults(fmu_instance *in)
     return TWST_OK;
 }
 
-/* NULL if v is a physical value of parameter i (finite, the sign rule, the range of the model data), else
- * what is wrong, written into why. */
+/* The rules of one parameter value, in this order (the first that fails decides the code): finite;
+ * a mass, inertia, stiffness or length (positive = 1) > 0, a damping coefficient (positive = 0) >= 0;
+ * within [lower, upper], the physical range of the model data. */
+static int fmu_check_value(double v, int positive, double lower, double upper)
+{
+    if (!isfinite(v)) return TWST_ERR_NONFINITE;
+    if (positive && !(v > 0.0)) return TWST_ERR_NONPOSITIVE;
+    if (!positive && v < 0.0) return TWST_ERR_NEGATIVE;
+    if (v < lower || v > upper) return TWST_ERR_RANGE;
+    return TWST_OK;
+}
+
+/* NULL if v is a physical value of parameter i (the rules of the generated models' parameter checks, with
+ * the range of the model data), else what is wrong, written into why. */
 static const char *fmu_bad_parameter(int i, double v, char *why, size_t n)
 {
     const fmu_parameter *prm = &fmu_parameters[i];
-    if (isfinite(v) && (prm->nonnegative ? v >= 0.0 : v > 0.0) && v >= prm->lower && v <= prm->upper) return NULL;
-    snprintf(why, n, "%s = %g is not physical: it must be %s and within %g to %g %s (the model's range)",
-             prm->name, v, prm->nonnegative ? "finite, not negative" : "finite, positive", prm->lower, prm->upper,
-             prm->unit);
+    const int rc = fmu_check_value(v, !prm->nonnegative, prm->lower, prm->upper);
+    if (rc == TWST_OK) return NULL;
+    snprintf(why, n, "%s = %g is not physical (%s; the model's range is %g to %g %s)", prm->name, v,
+             fmu_strerror(rc), prm->lower, prm->upper, prm->unit);
     return why;
 }
 

@@ -10,6 +10,7 @@
  * of the P planned checks ran and passed.
  */
 #include "twst.h"
+#include "expect.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -19,17 +20,6 @@
  * skipped (an early return, a loop that runs short) fails the run. */
 enum { PLANNED = 60 };
 
-static int passed, failed;
-
-static void expect(int ok, const char *what)
-{
-    if (ok) {
-        ++passed;
-    } else {
-        ++failed;
-        printf("FAIL: %s\n", what);
-    }
-}
 
 static const double P6[TWST6_NP] = {180.0, 9.0, 40.0, 120.0, 30000.0, 40000.0, 200000.0,
                                     1500.0, 1800.0, 1.05, 0.62, 0.56};
@@ -399,6 +389,5 @@ int main(void)
     test_version();
     test_null_rule_frf_and_batch();
     test_result_not_finite();
-    printf("%d passed, %d failed, %d planned\n", passed, failed, PLANNED);
-    return failed || passed != PLANNED ? 1 : 0;
+    return expect_report(PLANNED);
 }

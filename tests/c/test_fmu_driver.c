@@ -17,6 +17,7 @@
 #define _POSIX_C_SOURCE 200809L
 #include "fmi2_types.h" /* the FMU's own declarations: types only, the functions come from dlsym */
 #include "fmu_vr.h"
+#include "expect.h"
 
 #include <dlfcn.h>
 #include <math.h>
@@ -25,17 +26,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-static int passed, failed;
-
-static void expect(int ok, const char *what)
-{
-    if (ok) {
-        ++passed;
-    } else {
-        ++failed;
-        printf("FAIL: %s\n", what);
-    }
-}
 
 /* ---- the logger: counts messages by status, keeps the last one */
 static int n_logged[6];
@@ -502,6 +492,5 @@ int main(int argc, char **argv)
     run_me(argv[2]);
     bad_use(argv[2]);
     dlclose(lib);
-    printf("%d passed, %d failed\n", passed, failed);
-    return failed ? 1 : 0;
+    return expect_report(-1);
 }

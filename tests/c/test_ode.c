@@ -6,22 +6,12 @@
  * -fsanitize=address,undefined.  Prints "N passed, M failed".
  */
 #include "twst.h"
+#include "expect.h"
 
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
-static int passed, failed;
-
-static void expect(int ok, const char *what)
-{
-    if (ok) {
-        ++passed;
-    } else {
-        ++failed;
-        printf("FAIL: %s\n", what);
-    }
-}
 
 static const double P6[TWST6NL_NP] = {440.0, 10.3, 145.0, 330.0, 26000.0, 48000.0, 250490.0,
                                       1200.0, 2207.5, 1.33, 0.67, 0.575, 0.55};
@@ -208,6 +198,5 @@ int main(void)
     test_corner_stepping();
     test_bad_input();
     test_state_functions();
-    printf("%d passed, %d failed\n", passed, failed);
-    return failed != 0;
+    return expect_report(-1);
 }
