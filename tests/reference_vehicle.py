@@ -85,14 +85,34 @@ def bump_road(height, length, speed, starts, under):
     return road, breaks
 
 
-def simulate(p, road, breaks, t_end, t_eval, method="DOP853", rtol=1e-11, atol=1e-13):
-    """(events [(t, tyre index, +1 met / -1 left)], states at t_eval)."""
+def cg_inside_axis(p, s, through=("front", "rear_right")):
+    """The signed horizontal distance [m] of the CG from the vertical plane
+    through two contact points, turned with the body's exact attitude (the
+    contacts fixed to it: front (L1, 0, -h), rear (-L2, +-b, -h)): positive on
+    the vehicle's side, as at rest; zero when the CG is over the tip axis."""
+    L1, L2, b, h = p[9], p[10], p[11], p[12]
+    pts = {"front": [L1, 0, -h], "rear_left": [-L2, b, -h], "rear_right": [-L2, -b, -h]}
+
+    def across(theta, alpha):
+        R = rot_x(theta) @ rot_y(-alpha)
+        a, c = R @ pts[through[0]], R @ pts[through[1]]
+        u = c - a
+        return (u[0] * (0 - a[1]) - u[1] * (0 - a[0])) / math.hypot(u[0], u[1])
+
+    return float(across(s[1], s[2]) * math.copysign(1.0, across(0.0, 0.0)))
+
+
+def simulate(p, road, breaks, t_end, t_eval, method="DOP853", rtol=1e-11, atol=1e-13, stop=None):
+    """(events [(t, tyre index, +1 met / -1 left)], states at t_eval).  With
+    ``stop`` (a function of the state), the integration ends where it falls
+    through zero: that event is the last, (t, "stop", -1), and x holds the
+    states at the output times before it."""
     v = Vehicle(p)
     mode = np.ones(3)
     s, t = np.zeros(12), 0.0
     events, xs = [], []
-    for stop in [b for b in breaks if 0 < b < t_end] + [t_end]:
-        while t < stop:
+    for end in [b for b in breaks if 0 < b < t_end] + [t_end]:
+        while t < end:
             evs = []
             for i in range(3):
                 def e(tt, ss, i=i):
@@ -100,19 +120,28 @@ def simulate(p, road, breaks, t_end, t_eval, method="DOP853", rtol=1e-11, atol=1
                 e.terminal = True
                 e.direction = -1 if mode[i] else 1
                 evs.append(e)
-            sol = solve_ivp(lambda tt, ss: v.rhs(tt, ss, road, mode), (t, stop), s, method=method, rtol=rtol,
+            if stop is not None:
+                def e_stop(tt, ss):
+                    return stop(ss)
+                e_stop.terminal = True
+                e_stop.direction = -1
+                evs.append(e_stop)
+            sol = solve_ivp(lambda tt, ss: v.rhs(tt, ss, road, mode), (t, end), s, method=method, rtol=rtol,
                             atol=atol, events=evs, dense_output=True)
-            te = t_eval[(t_eval >= t) & (t_eval < stop) & (t_eval <= sol.t[-1])]
+            te = t_eval[(t_eval >= t) & (t_eval < end) & (t_eval <= sol.t[-1])]
             if te.size:
                 xs.append(sol.sol(te).T)
-            fired = [i for i in range(3) if len(sol.t_events[i])]
+            fired = [i for i in range(len(evs)) if len(sol.t_events[i])]
             if sol.status == 1 and fired:
                 i = min(fired, key=lambda k: sol.t_events[k][0])
                 t, s = sol.t_events[i][0], sol.y_events[i][0]
+                if i == 3:
+                    events.append((t, "stop", -1))
+                    return events, np.concatenate(xs)
                 events.append((t, i, 1 if mode[i] == 0 else -1))
                 mode[i] = 1 - mode[i]
             else:
-                t, s = stop, sol.y[:, -1]
+                t, s = end, sol.y[:, -1]
     x = np.concatenate(xs)
     if t_eval[-1] >= t_end:  # the last output time is the end itself
         x = np.vstack([x, s])

@@ -165,26 +165,47 @@ def test_two_dof_corner_against_newton():
 
 def test_rolled_over_when_the_cg_passes_the_tip_axis():
     """A narrow, tall vehicle (b = 0.2 m, h = 1.5 m: the CG passes over the tip
-    axis at about 5 deg) rolled by the bump: the indicator fires exactly when
-    the CG, with the contact points turned with the body's exact attitude, lies
-    beyond the vertical plane through the front and rear-right contacts --
-    computed here with NumPy from the sampled attitude."""
-    from reference_vehicle import rot_x, rot_y
+    axis at about 5 deg) rolled by the bump: the crossing ends where the CG,
+    with the contact points turned with the body's exact attitude, reaches the
+    vertical plane through the front and rear-right contacts -- located here by
+    the independent Newton-Euler integration with that distance as its
+    terminal event -- and every figure is of the crossing up to then."""
+    from reference_vehicle import cg_inside_axis, simulate as newton_euler
     p = RICKSHAW.copy()
     p[11], p[12] = 0.2, 1.5
-    c = crossing_mod.crossing(SIX, p, bump_under(SIX, p, "rear_left", 0.12, 4.8, 5 / 3.6))
+    v = 5 / 3.6
+    road = bump_under(SIX, p, "rear_left", 0.12, 4.8, v)
+    c = crossing_mod.crossing(SIX, p, road)
     f = crossing_mod.figures(c)
-    L1, L2, b, h = p[9], p[10], p[11], p[12]
-    beyond = []
-    for th, al in c.sim.x[:, 1:3]:
-        R = rot_x(th) @ rot_y(-al)
-        front, right = R @ [L1, 0, -h], R @ [-L2, -b, -h]
-        u = right - front
-        beyond.append(u[0] * (0 - front[1]) - u[1] * (0 - front[0]) > 0)  # CG on the far side of the axis
-    assert any(beyond) and f.rolled_over
-    assert f.max_tip_roll_deg > f.tip_over["roll_about_tip_axis_deg"]
-    tip = c.output("tip_roll_rear_left")
-    assert np.array_equal(tip > SIX.tip_over(p)["roll_angle"][0], np.array(beyond))
+    fn, breaks = bump_road(0.12, 4.8, v, road.start, road.under)
+    events, x = newton_euler(p, fn, breaks, road.last_leaves + 2.0, c.t, stop=lambda s: cg_inside_axis(p, s))
+    t_stop = events[-1][0]
+    assert events[-1][1] == "stop" and f.rolled_over and f.rolled_over_axis == "rear_left"
+    assert math.isclose(f.rolled_over_at_s, t_stop, rel_tol=1e-6)
+    assert f.simulated_s == f.rolled_over_at_s and c.t[-1] <= t_stop < c.t[-1] + crossing_mod.DT
+    assert len(c.t) == len(x)  # the samples before the rollover, no others
+    # the figures are those of the motion up to the rollover
+    assert math.isclose(f.peak_roll_deg, np.degrees(np.max(np.abs(x[:, 1]))), rel_tol=1e-3)
+    assert f.max_tip_roll_deg == pytest.approx(f.tip_over["roll_about_tip_axis_deg"], rel=1e-12)
+    assert np.all(c.output("tip_roll_rear_left") <= SIX.tip_over(p)["roll_angle"][0])
+    assert np.all([cg_inside_axis(p, s) > 0 for s in c.sim.x])
+    # integrated on past the rollover (terminal=False), the CG goes beyond the axis: the body goes through the ground
+    on = SIX.simulate(p, np.linspace(0, road.last_leaves + 2.0, 400), road, terminal=False)
+    assert on.rolled_over is None and min(cg_inside_axis(p, s) for s in on.x) < -0.1
     # the rickshaw itself does not roll over on the same bump
-    assert not crossing_mod.figures(crossing_mod.crossing(SIX, RICKSHAW, bump_under(
-        SIX, RICKSHAW, "rear_left", 0.12, 4.8, 5 / 3.6))).rolled_over
+    f0 = crossing_mod.figures(crossing_mod.crossing(SIX, RICKSHAW, bump_under(SIX, RICKSHAW, "rear_left", 0.12, 4.8, v)))
+    assert not f0.rolled_over and f0.rolled_over_at_s is None and f0.max_tip_roll_deg < f0.tip_over[
+        "roll_about_tip_axis_deg"]
+
+
+def test_a_model_without_tip_axes_has_no_stability_figures_and_no_nan():
+    """The 2-DOF corner (twst2nl) has no roll and no CG height: its figures
+    omit the stability ones instead of writing NaN."""
+    two = twst.TWST2NL
+    p = np.array([219.7, 10.3, 68600.0, 250490.0, 2207.5])
+    f = crossing_mod.figures(crossing_mod.crossing(two, p, bump_under(two, p, "rear", 0.12, 4.8, 12.0)))
+    d = f.as_json()
+    numbers = [d["peak_heave_m"], d["simulated_s"], *d["airborne_s"].values(), *d["min_tyre_force_N"].values()]
+    assert all(math.isfinite(x) for x in numbers) and d["airborne_s"]["rear"] > 0
+    assert not {"tip_over", "min_lift_lateral_accel_g", "max_abs_ltr", "max_tip_roll_deg", "rolled_over"} & set(d)
+    assert "NaN" not in __import__("json").dumps(d)

@@ -15,13 +15,13 @@ RICK = dict(m1=440, m2=10.3, Ixx=145, Iyy=330, k1=26000, k2=48000, k3=250490, c1
             b=0.575, h=0.55)
 
 
-def vehicle_file(tmp_path, name="v.toml", drop=(), bump=True, **changes):
+def vehicle_file(tmp_path, name="v.toml", drop=(), bump=True, bump_height=0.12, **changes):
     vals = {**RICK, **changes}
     # a string is written as TOML as it is (a list: "[1, 2]")
     lines = ["title = 't'", "[vehicle]"] + [f"{k} = {v if isinstance(v, str) else repr(v)}" for k, v in vals.items()
                                             if k not in drop]
     if bump:
-        lines += ["[bump]", "height = 0.12", "length = 4.8"]
+        lines += ["[bump]", f"height = {bump_height!r}", "length = 4.8"]
     f = tmp_path / name
     f.write_text("\n".join(lines) + "\n")
     return f
@@ -183,3 +183,30 @@ def test_report_section_shows_the_study(study, tmp_path):
         assert s.what in page
     assert "Does vibration over a bump make the three-wheeler unstable?" in page
     assert report._stability(tmp_path, {}) == []
+
+
+def test_a_vehicle_that_rolls_over_ends_its_crossing_there(tmp_path):
+    """h = 3 m on a 0.6 m track over a 0.5 m bump: the CG passes over the tip axis within 0.1 s.  Past that the
+    model would turn the body through the ground (a roll of 191 deg); the crossing ends at the rollover, says so,
+    and its figures are those up to then."""
+    f = vehicle_file(tmp_path, b=0.3, h=3.0, bump_height=0.5)
+    r = run_twst("crossing", "--params", str(f), "--speed-kmh", "60", "--json", cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    d = json.loads(r.stdout)
+    assert d["rolled_over"] is True and d["rolled_over_axis"] == "rear_left"
+    assert 0 < d["rolled_over_at_s"] == d["simulated_s"] < 0.2
+    assert d["max_tip_roll_deg"] == pytest.approx(d["tip_over"]["roll_about_tip_axis_deg"], rel=1e-12)
+    assert d["peak_roll_deg"] < d["tip_over"]["roll_about_tip_axis_deg"]  # the body roll, before the CG is over
+    r = run_twst("crossing", "--params", str(f), "--speed-kmh", "60", "--csv", "c.csv", cwd=tmp_path)
+    assert r.returncode == 0 and f"rolled over: YES at t = {d['rolled_over_at_s']:.4f} s" in r.stdout, r.stdout
+    t = [float(row["t_s"]) for row in csv.DictReader((tmp_path / "c.csv").open())]
+    assert t[-1] <= d["rolled_over_at_s"] < t[-1] + 1e-3
+    r = run_twst("stability", "--params", str(f), "--speed-kmh", "60", "--csv", "s.csv", cwd=tmp_path)
+    rows = list(csv.DictReader((tmp_path / "s.csv").open()))
+    assert r.returncode == 0 and rows[0]["rolled_over"] == "1", r.stderr
+    assert float(rows[0]["rolled_over_at_s"]) == pytest.approx(d["rolled_over_at_s"], rel=1e-9)
+    assert float(rows[0]["simulated_s"]) == pytest.approx(d["rolled_over_at_s"], rel=1e-9)
+    # the rickshaw does not roll over: the time is empty, the figures cover the whole crossing
+    r = run_twst("stability", "--params", "rickshaw", "--speed-kmh", "30", "--csv", "r.csv", cwd=tmp_path)
+    row = next(csv.DictReader((tmp_path / "r.csv").open()))
+    assert row["rolled_over"] == "0" and row["rolled_over_at_s"] == "" and float(row["simulated_s"]) > 2

@@ -43,6 +43,8 @@ ERRORS = (
     (9, "TWST_ERR_OPTIONS", "an integrator option or road description is out of range"),
     (10, "TWST_ERR_STEPS", "the integrator needed more steps than allowed or its step size fell to round-off"),
     (11, "TWST_ERR_EVENTS", "more contact changes than the event buffer holds"),
+    (12, "TWST_ERR_STOPPED", "the solver has stopped at a terminal event (the vehicle rolled over: its CG passed over "
+                             "a tip axis); set it up again to go on"),
 )
 
 # Functions of the library as a whole, not of one model: (group, prototype, documentation).
@@ -62,9 +64,11 @@ LIBRARY = (
     ("time", "int twst_ode_step(twst_ode *s, double t_stop)",
      "One step of solver s, never past t_stop (the step is shortened to end there exactly) nor across a\n"
      " *  break of the road.  A step that a contact change would cross ends at the change instead: s->event is 1,\n"
-     " *  s->fired[] says which tyre, and s->mode[] is updated.  Returns TWST_OK, or TWST_ERR_TIMES (t_stop not\n"
-     " *  after s->t or not finite), TWST_ERR_STEPS, TWST_ERR_RESULT (the state became non-finite), or the\n"
-     " *  road's error; s is then unchanged.  A road that changes abruptly at a time the solver cannot know of (a\n"
+     " *  s->fired[] says which tyre, and s->mode[] is updated.  With opt.terminal, a step in which the vehicle\n"
+     " *  rolls over ends there and the solver stops: s->event and s->stopped are 1, s->fired[NT + a] is -1 for\n"
+     " *  tip axis a; a further step returns TWST_ERR_STOPPED.  Returns TWST_OK, or TWST_ERR_TIMES (t_stop not\n"
+     " *  after s->t or not finite), TWST_ERR_STEPS, TWST_ERR_RESULT (the state became non-finite),\n"
+     " *  TWST_ERR_STOPPED, or the road's error; s is then unchanged.  A road that changes abruptly at a time the solver cannot know of (a\n"
      " *  co-simulation input set at a communication point): set the solver up again there, from s->t and s->x."),
     ("time", "int twst_ode_dense(const twst_ode *s, double t, double *x)",
      "The state at time t in [s->t_old, s->t] from the last step's dense output (4th order, continuous)."),
@@ -175,6 +179,7 @@ _NONLINEAR_LAYOUT = (
     ("static", "static", "p", "static", ""),
     ("geometry", "geometry", "p", "geometry", ""),
     ("tip_over", "tip_over", "p", "tip_over", ""),
+    ("tip_margin", "tip_margin", "p_n_x", "tip_margin", "At n states."),
 )
 _DRIVERS = (
     ("ode_init", "ode_init", "",
@@ -182,9 +187,12 @@ _DRIVERS = (
      "(NULL: the static equilibrium); then advance it with twst_ode_step.  opt NULL: the default options."),
     ("simulate", "simulate", "simulate",
      "Integrate from t[0] (state x0 = static equilibrium) to t[n-1] over road, writing the state at each of the "
-     "n non-decreasing times t[n] into x[n][NX]; each contact change (a tyre leaving or meeting the road) into "
-     "events[max_events] (their number into n_events); stats[4] = steps, rejected steps, right-hand-side "
-     "evaluations, events.  On an error during the integration, the samples and events before it are written."),
+     "n non-decreasing times t[n] into x[n][NX]; each event into events[max_events] (their number into "
+     "n_events): a contact change (a tyre leaving or meeting the road) and, with opt.terminal (the default), "
+     "the vehicle rolling over (index NT + tip axis, the last event: the integration ends there, and only the "
+     "samples at times up to it are written); stats[4] = steps, rejected steps, right-hand-side evaluations, "
+     "events.  On an error during the integration, the samples and events before it are written (the exception "
+     "to the header's rule that a failing call writes nothing)."),
 )
 
 

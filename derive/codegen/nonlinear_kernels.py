@@ -10,6 +10,10 @@ alike.  State-dependent kernels take input arrays (``Input``) besides p:
     static       (p only)      -> x0, strut_force, tyre_force      the static equilibrium
     geometry     (p only)      -> contact   contact points of the tyres (CG height models)
     tip_over     (p only)      -> lateral_accel_g, tilt_angle, roll_angle, compliant_accel_g, roll_stiffness
+    tip_margin   x, y          -> margin    per tip axis, the rollover angle atan(d/h) less the body's roll
+                                            about the axis: positive while the CG is inside the axis; its
+                                            zero is the vehicle rolling over (the terminal event of a
+                                            simulation, past which the model does not hold)
 
 Common subexpressions are found by SymPy's ``cse`` over each kernel's
 outputs together; gravity is substituted by its value from the model data.
@@ -20,6 +24,7 @@ from functools import lru_cache
 
 import sympy as sp
 
+from ..derivation.kinematics import body_rotation
 from ..derivation.nonlinear import NonlinearDerived, derive_nonlinear
 from ..derivation.nonlinear_outputs import outputs as nl_outputs
 from ..derivation import tipover
@@ -126,6 +131,18 @@ def _tip_over(d: NonlinearDerived):
     ], "Static tip-over thresholds of the rigid vehicle about each tip axis (and with roll compliance).")
 
 
+def _tip_margin(d: NonlinearDerived):
+    m = d.model
+    body = m.base.bodies[0]
+    R = body_rotation(m.base, body.name)
+    th = tipover.thresholds(m)  # in the order of m.tip_axes
+    margin = [d.numeric(t.roll_angle - tipover.tip_roll(m, ax, R)) for t, ax in zip(th, m.tip_axes)]
+    return _kernel(m.name, "tip_margin", [
+        ("margin", (len(margin),), ("NA",), margin, "rollover angle atan(d/h) less the body's roll about each tip "
+         "axis (exact attitude) [rad]: positive while the CG is inside the axis, zero when it is over it")],
+        "Rollover margin about each tip axis: the terminal event function of a simulation.", inputs(d, False))
+
+
 @lru_cache(maxsize=None)
 def kernels(model_name: str) -> tuple:
     d = derive_nonlinear(model_name)
@@ -133,5 +150,5 @@ def kernels(model_name: str) -> tuple:
     if d.model.cg_height is not None:
         ks.append(_geometry(d))
     if d.model.tip_axes:
-        ks.append(_tip_over(d))
+        ks += [_tip_over(d), _tip_margin(d)]
     return tuple(ks)

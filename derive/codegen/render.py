@@ -123,6 +123,7 @@ def nonlinear_context(name: str) -> dict:
             "NY": len(m.road_inputs), "NT": len(d.tyres), "NS": len(d.struts), "NOUT": len(outs)}
     if m.tip_axes:
         dims["NA"] = len(m.tip_axes)
+    dims["NE"] = dims["NT"] + dims.get("NA", 0)  # event functions: the tyres' contacts, then the tip margins
     views = {k.name: _KernelView(k) for k in kernels}
     states = [(i, c.name, f"{c.name}: {c.description} [{c.unit}]") for i, c in enumerate(m.coordinates)]
     states += [(len(m.coordinates) + i, c.name + "_d", f"d{c.name}/dt [{c.unit}/s]")
@@ -134,6 +135,7 @@ def nonlinear_context(name: str) -> dict:
         "states": states,
         "road_inputs": list(enumerate(m.road_inputs)),
         "tyres": list(enumerate(m.base.tyres)),
+        "tip_axes": list(enumerate(m.tip_axes)),
         "outputs": list(enumerate(outs)),
         "kernels": list(views.values()),
         "functions": [(f, views.get(f.kernel)) for f in api.nonlinear_functions(name, kernels)],
@@ -150,8 +152,7 @@ def context() -> dict:
     counts = [(f"{m['prefix']}_{k.name}", k.ops_before, k.ops_after) for m in models for k in m["kernels"]]
     nonlinear = [nonlinear_context(n) for n in NONLINEAR]
     nl_counts = [(f"{m['prefix']}_{k.name}", k.ops_before, k.ops_after) for m in nonlinear for k in m["kernels"]]
-    ode = {key: max(m["dims"][d] for m in nonlinear) for key, d in (("NX", "NX"), ("NE", "NT"), ("NP", "NP"),
-                                                                      ("NY", "NY"))}
+    ode = {key: max(m["dims"][key] for m in nonlinear) for key in ("NX", "NE", "NP", "NY")}
     major, minor, patch = api.version()
     return {"models": models, "errors": api.ERRORS, "library": api.LIBRARY, "source_hash": source_hash(), "counts": counts, "lanes": LANES,
             "version": (major, minor, patch), "omega": road.FREQUENCY, "nonlinear": nonlinear, "nl_counts": nl_counts,

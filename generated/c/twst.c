@@ -1,6 +1,6 @@
 /*
  * generated — do not edit.  Written by `make derive` (python -m derive generate)
- * from template c/twst.c.jinja; source hash 554dd01e12a4a259
+ * from template c/twst.c.jinja; source hash bef04201874c78fd
  * (SHA-256 of derive/ and the pinned generator versions).
  * Operation counts per kernel, before CSE (every temporary expanded) -> after CSE (as emitted):
  *   twst6_mck                  81 ->     56
@@ -63,6 +63,7 @@ const char *twst_strerror(int code)
     case TWST_ERR_OPTIONS: return "an integrator option or road description is out of range";
     case TWST_ERR_STEPS: return "the integrator needed more steps than allowed or its step size fell to round-off";
     case TWST_ERR_EVENTS: return "more contact changes than the event buffer holds";
+    case TWST_ERR_STOPPED: return "the solver has stopped at a terminal event (the vehicle rolled over: its CG passed over a tip axis); set it up again to go on";
     default: return "unknown twst error code";
     }
 }

@@ -1,6 +1,6 @@
 /*
  * generated — do not edit.  Written by `make derive` (python -m derive generate)
- * from template c/twst.h.jinja; source hash 554dd01e12a4a259
+ * from template c/twst.h.jinja; source hash bef04201874c78fd
  * (SHA-256 of derive/ and the pinned generator versions).
  * Operation counts per kernel, before CSE (every temporary expanded) -> after CSE (as emitted):
  *   twst6_mck                  81 ->     56
@@ -32,8 +32,10 @@
  *   - allocates nothing, keeps no state (the time-domain solver keeps its state in a
  *     twst_ode the caller owns), and is safe to call from many threads,
  *   - returns TWST_OK (0), or an error code below, in which case it has
- *     written nothing to any output.  A result that is not finite is an
- *     error (TWST_ERR_RESULT), not a NaN in an output.
+ *     written nothing to any output -- with one exception: a twstNnl_simulate
+ *     whose integration fails part-way has written the samples and events
+ *     before the failure (its documentation says which).  A result that is
+ *     not finite is an error (TWST_ERR_RESULT), not a NaN in an output.
  * Link with -lm only.  Frequencies are angular, rad/s, in
  * [TWST_OMEGA_MIN, TWST_OMEGA_MAX].  Complex responses are split into re and
  * im arrays, per unit road displacement.
@@ -82,7 +84,7 @@ extern "C" {
 #define TWST_VERSION_MINOR 2
 #define TWST_VERSION_PATCH 0
 #define TWST_VERSION "0.2.0"
-#define TWST_SOURCE_HASH "554dd01e12a4a259"
+#define TWST_SOURCE_HASH "bef04201874c78fd"
 
 /* ---- error codes ------------------------------------------------------ */
 #define TWST_OK                  0  /* success */
@@ -97,6 +99,7 @@ extern "C" {
 #define TWST_ERR_OPTIONS         9  /* an integrator option or road description is out of range */
 #define TWST_ERR_STEPS           10  /* the integrator needed more steps than allowed or its step size fell to round-off */
 #define TWST_ERR_EVENTS          11  /* more contact changes than the event buffer holds */
+#define TWST_ERR_STOPPED         12  /* the solver has stopped at a terminal event (the vehicle rolled over: its CG passed over a tip axis); set it up again to go on */
 
 /* ---- the library ------------------------------------------------------ */
 /** The version of the library linked at run time ("MAJOR.MINOR.PATCH"); equal to TWST_VERSION of its header. */
@@ -363,7 +366,7 @@ int twst2_ratios(const double *p, size_t n, const double *omega, double *ratio);
 /* ==== time domain: roads, the Dormand-Prince 5(4) integrator, contact events ==== */
 /* Sizes that fit every nonlinear model of this library. */
 #define TWST_ODE_NX_MAX  12  /* states */
-#define TWST_ODE_NE_MAX  3  /* event functions (tyres) */
+#define TWST_ODE_NE_MAX  5  /* event functions (tyres, then tip axes) */
 #define TWST_ODE_NP_MAX  13  /* parameters */
 #define TWST_ROAD_NY_MAX 3  /* road inputs */
 /* bump descriptions accepted by twst_bump_road (the ranges of derive/model/road.py) */
@@ -403,10 +406,15 @@ typedef struct twst_ode_options {
     double h_max;    /* largest step [s] (0: unlimited) */
     long max_steps;  /* steps per twst_*_simulate call or per twst_ode_step call chain (> 0) */
     int bilateral;   /* 0: tyres leave the road (events located); 1: they never do and may pull (the linear
-                        tyre of eqs. (1)-(9)): every contact flag stays 1, no events */
+                        tyre of eqs. (1)-(9)): every contact flag stays 1, no contact events */
+    int terminal;    /* 1: the integration ends where the vehicle rolls over (a model with tip axes: its CG
+                        passes over one, a tip margin falls through zero; the model does not hold past it);
+                        0: integrate on */
 } twst_ode_options;
 
-/** A contact change: at time t, tyre index (TWSTn_T_*) left the road (direction -1) or met it (+1). */
+/** An event at time t: index < NT: tyre index (TWSTn_T_*) left the road (direction -1) or met it (+1);
+ *  index >= NT: the vehicle rolled over about tip axis index - NT (TWSTn_A_*), direction -1 (the
+ *  terminal event: the integration ended there). */
 typedef struct twst_event {
     double t;
     int index;
@@ -416,7 +424,8 @@ typedef struct twst_event {
 typedef struct twst_ode twst_ode;
 
 /** The system a solver integrates: x' = rhs(t, x) with the solver's contact flags s->mode, and
- *  the event functions g(t, x) whose zeros change them. */
+ *  the event functions g(t, x): the first nc (the tyres' compressions) change the flags at their zeros,
+ *  the others (the tip margins) end the integration when they fall through zero. */
 typedef int (*twst_ode_rhs_fn)(const twst_ode *s, double t, const double *x, double *xdot);
 typedef int (*twst_ode_event_fn)(const twst_ode *s, double t, const double *x, double *g);
 
@@ -424,7 +433,7 @@ typedef int (*twst_ode_event_fn)(const twst_ode *s, double t, const double *x, d
  *  set it up with a model's twstNnl_ode_init, advance it with twst_ode_step, read the solution between
  *  the last two step ends with twst_ode_dense.  Members are read-only for the caller. */
 struct twst_ode {
-    size_t nx, ne;                  /* states, event functions */
+    size_t nx, ne, nc;              /* states, event functions, of which contact events (the first nc) */
     twst_ode_rhs_fn rhs;
     twst_ode_event_fn events;
     double p[TWST_ODE_NP_MAX];           /* the model's parameters */
@@ -433,9 +442,10 @@ struct twst_ode {
     twst_ode_options opt;
     double t;                       /* current time [s] */
     double x[TWST_ODE_NX_MAX];           /* state at t */
-    double mode[TWST_ODE_NE_MAX];        /* contact flags: 1 on the road, 0 in the air */
-    int fired[TWST_ODE_NE_MAX];          /* the last step ended at a contact change of these (+1 met, -1 left, 0) */
-    int event;                      /* 1 if the last step ended at a contact change */
+    double mode[TWST_ODE_NE_MAX];        /* contact flags: 1 on the road, 0 in the air; terminal: 1 watched */
+    int fired[TWST_ODE_NE_MAX];          /* the last step ended at an event of these (+1 met, -1 left or fell, 0) */
+    int event;                      /* 1 if the last step ended at an event */
+    int stopped;                    /* 1 after a terminal event: the solver is at its end */
     long n_steps, n_rejected, n_rhs, n_events;
     double h;                       /* proposed next step [s] */
     double t_old;                   /* start of the last step: twst_ode_dense is valid on [t_old, t] */
@@ -455,9 +465,11 @@ int twst_bump_road(const twst_bump *b, twst_road *road);
 
 /** One step of solver s, never past t_stop (the step is shortened to end there exactly) nor across a
  *  break of the road.  A step that a contact change would cross ends at the change instead: s->event is 1,
- *  s->fired[] says which tyre, and s->mode[] is updated.  Returns TWST_OK, or TWST_ERR_TIMES (t_stop not
- *  after s->t or not finite), TWST_ERR_STEPS, TWST_ERR_RESULT (the state became non-finite), or the
- *  road's error; s is then unchanged.  A road that changes abruptly at a time the solver cannot know of (a
+ *  s->fired[] says which tyre, and s->mode[] is updated.  With opt.terminal, a step in which the vehicle
+ *  rolls over ends there and the solver stops: s->event and s->stopped are 1, s->fired[NT + a] is -1 for
+ *  tip axis a; a further step returns TWST_ERR_STOPPED.  Returns TWST_OK, or TWST_ERR_TIMES (t_stop not
+ *  after s->t or not finite), TWST_ERR_STEPS, TWST_ERR_RESULT (the state became non-finite),
+ *  TWST_ERR_STOPPED, or the road's error; s is then unchanged.  A road that changes abruptly at a time the solver cannot know of (a
  *  co-simulation input set at a communication point): set the solver up again there, from s->t and s->x. */
 int twst_ode_step(twst_ode *s, double t_stop);
 
@@ -474,6 +486,7 @@ int twst_ode_dense(const twst_ode *s, double t, double *x);
 #define TWST6NL_NS   3  /* struts */
 #define TWST6NL_NOUT 23  /* outputs of twst6nl_outputs */
 #define TWST6NL_NA   2  /* tip-over axes */
+#define TWST6NL_NE   5  /* event functions of a simulation: the NT tyres' contacts, then the NA tip margins (terminal) */
 
 /* parameter indices, [unit], accepted range */
 #define TWST6NL_P_M1          0  /* m1: body (sprung) mass [kg], 10 to 20000 */
@@ -536,6 +549,9 @@ int twst_ode_dense(const twst_ode *s, double t, double *x);
 #define TWST6NL_T_FRONT       0  /* front tyre, on road input y1 */
 #define TWST6NL_T_REAR_LEFT   1  /* rear_left tyre, on road input y2 */
 #define TWST6NL_T_REAR_RIGHT  2  /* rear_right tyre, on road input y3 */
+/* tip axis indices (tip_over, tip_margin; the terminal event of axis a has index NT + a) */
+#define TWST6NL_A_REAR_LEFT   0  /* through the front and rear_right contacts; lifts rear_left */
+#define TWST6NL_A_REAR_RIGHT  1  /* through the front and rear_left contacts; lifts rear_right */
 /* output indices of twst6nl_outputs */
 #define TWST6NL_OUT_HEAVE                 0  /* body heave at the CG (up) [m] */
 #define TWST6NL_OUT_ROLL                  1  /* body roll (left side up) [rad] */
@@ -612,11 +628,18 @@ int twst6nl_geometry(const double *p, double *contact);
  */
 int twst6nl_tip_over(const double *p, double *lateral_accel_g, double *tilt_angle, double *roll_angle, double *compliant_accel_g, double *roll_stiffness);
 
+/** Rollover margin about each tip axis: the terminal event function of a simulation. At n states.
+ *  x [n][NX]: state (q, q'): coordinates, then their rates
+ *  y [n][NY]: road height under each tyre [m]
+ *  margin [n][NA]: rollover angle atan(d/h) less the body's roll about each tip axis (exact attitude) [rad]: positive while the CG is inside the axis, zero when it is over it
+ */
+int twst6nl_tip_margin(const double *p, size_t n, const double *x, const double *y, double *margin);
+
 /** Set up solver s for this model with parameters p over road (NULL: flat road), from time t0 and state x0 (NULL: the static equilibrium); then advance it with twst_ode_step.  opt NULL: the default options.
  */
 int twst6nl_ode_init(twst_ode *s, const double *p, const twst_road *road, const twst_ode_options *opt, double t0, const double *x0);
 
-/** Integrate from t[0] (state x0 = static equilibrium) to t[n-1] over road, writing the state at each of the n non-decreasing times t[n] into x[n][NX]; each contact change (a tyre leaving or meeting the road) into events[max_events] (their number into n_events); stats[4] = steps, rejected steps, right-hand-side evaluations, events.  On an error during the integration, the samples and events before it are written.
+/** Integrate from t[0] (state x0 = static equilibrium) to t[n-1] over road, writing the state at each of the n non-decreasing times t[n] into x[n][NX]; each event into events[max_events] (their number into n_events): a contact change (a tyre leaving or meeting the road) and, with opt.terminal (the default), the vehicle rolling over (index NT + tip axis, the last event: the integration ends there, and only the samples at times up to it are written); stats[4] = steps, rejected steps, right-hand-side evaluations, events.  On an error during the integration, the samples and events before it are written (the exception to the header's rule that a failing call writes nothing).
  */
 int twst6nl_simulate(const double *p, const twst_road *road, const twst_ode_options *opt, size_t n, const double *t, double *x, size_t max_events, twst_event *events, size_t *n_events, long *stats);
 
@@ -628,6 +651,7 @@ int twst6nl_simulate(const double *p, const twst_road *road, const twst_ode_opti
 #define TWST2NL_NT   1  /* tyres (contact flags, event functions) */
 #define TWST2NL_NS   1  /* struts */
 #define TWST2NL_NOUT 6  /* outputs of twst2nl_outputs */
+#define TWST2NL_NE   1  /* event functions of a simulation: the NT tyres' contacts */
 
 /* parameter indices, [unit], accepted range */
 #define TWST2NL_P_M1          0  /* m1: rear-corner sprung mass (half the rear axle load less one wheel, Table 1) [kg], 5 to 10000 */
@@ -703,7 +727,7 @@ int twst2nl_static(const double *p, double *x0, double *strut_force, double *tyr
  */
 int twst2nl_ode_init(twst_ode *s, const double *p, const twst_road *road, const twst_ode_options *opt, double t0, const double *x0);
 
-/** Integrate from t[0] (state x0 = static equilibrium) to t[n-1] over road, writing the state at each of the n non-decreasing times t[n] into x[n][NX]; each contact change (a tyre leaving or meeting the road) into events[max_events] (their number into n_events); stats[4] = steps, rejected steps, right-hand-side evaluations, events.  On an error during the integration, the samples and events before it are written.
+/** Integrate from t[0] (state x0 = static equilibrium) to t[n-1] over road, writing the state at each of the n non-decreasing times t[n] into x[n][NX]; each event into events[max_events] (their number into n_events): a contact change (a tyre leaving or meeting the road) and, with opt.terminal (the default), the vehicle rolling over (index NT + tip axis, the last event: the integration ends there, and only the samples at times up to it are written); stats[4] = steps, rejected steps, right-hand-side evaluations, events.  On an error during the integration, the samples and events before it are written (the exception to the header's rule that a failing call writes nothing).
  */
 int twst2nl_simulate(const double *p, const twst_road *road, const twst_ode_options *opt, size_t n, const double *t, double *x, size_t max_events, twst_event *events, size_t *n_events, long *stats);
 

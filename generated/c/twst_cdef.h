@@ -1,6 +1,6 @@
 /*
  * generated — do not edit.  Written by `make derive` (python -m derive generate)
- * from template c/twst_cdef.h.jinja; source hash 554dd01e12a4a259
+ * from template c/twst_cdef.h.jinja; source hash bef04201874c78fd
  * (SHA-256 of derive/ and the pinned generator versions).
 
  *
@@ -20,6 +20,7 @@
 #define TWST_ERR_OPTIONS 9
 #define TWST_ERR_STEPS 10
 #define TWST_ERR_EVENTS 11
+#define TWST_ERR_STOPPED 12
 const char *twst_version(void);
 const char *twst_source_hash(void);
 const char *twst_strerror(int code);
@@ -88,10 +89,15 @@ typedef struct twst_ode_options {
     double h_max;    /* largest step [s] (0: unlimited) */
     long max_steps;  /* steps per twst_*_simulate call or per twst_ode_step call chain (> 0) */
     int bilateral;   /* 0: tyres leave the road (events located); 1: they never do and may pull (the linear
-                        tyre of eqs. (1)-(9)): every contact flag stays 1, no events */
+                        tyre of eqs. (1)-(9)): every contact flag stays 1, no contact events */
+    int terminal;    /* 1: the integration ends where the vehicle rolls over (a model with tip axes: its CG
+                        passes over one, a tip margin falls through zero; the model does not hold past it);
+                        0: integrate on */
 } twst_ode_options;
 
-/** A contact change: at time t, tyre index (TWSTn_T_*) left the road (direction -1) or met it (+1). */
+/** An event at time t: index < NT: tyre index (TWSTn_T_*) left the road (direction -1) or met it (+1);
+ *  index >= NT: the vehicle rolled over about tip axis index - NT (TWSTn_A_*), direction -1 (the
+ *  terminal event: the integration ended there). */
 typedef struct twst_event {
     double t;
     int index;
@@ -101,7 +107,8 @@ typedef struct twst_event {
 typedef struct twst_ode twst_ode;
 
 /** The system a solver integrates: x' = rhs(t, x) with the solver's contact flags s->mode, and
- *  the event functions g(t, x) whose zeros change them. */
+ *  the event functions g(t, x): the first nc (the tyres' compressions) change the flags at their zeros,
+ *  the others (the tip margins) end the integration when they fall through zero. */
 typedef int (*twst_ode_rhs_fn)(const twst_ode *s, double t, const double *x, double *xdot);
 typedef int (*twst_ode_event_fn)(const twst_ode *s, double t, const double *x, double *g);
 
@@ -109,7 +116,7 @@ typedef int (*twst_ode_event_fn)(const twst_ode *s, double t, const double *x, d
  *  set it up with a model's twstNnl_ode_init, advance it with twst_ode_step, read the solution between
  *  the last two step ends with twst_ode_dense.  Members are read-only for the caller. */
 struct twst_ode {
-    size_t nx, ne;                  /* states, event functions */
+    size_t nx, ne, nc;              /* states, event functions, of which contact events (the first nc) */
     twst_ode_rhs_fn rhs;
     twst_ode_event_fn events;
     double p[13];           /* the model's parameters */
@@ -118,9 +125,10 @@ struct twst_ode {
     twst_ode_options opt;
     double t;                       /* current time [s] */
     double x[12];           /* state at t */
-    double mode[3];        /* contact flags: 1 on the road, 0 in the air */
-    int fired[3];          /* the last step ended at a contact change of these (+1 met, -1 left, 0) */
-    int event;                      /* 1 if the last step ended at a contact change */
+    double mode[5];        /* contact flags: 1 on the road, 0 in the air; terminal: 1 watched */
+    int fired[5];          /* the last step ended at an event of these (+1 met, -1 left or fell, 0) */
+    int event;                      /* 1 if the last step ended at an event */
+    int stopped;                    /* 1 after a terminal event: the solver is at its end */
     long n_steps, n_rejected, n_rhs, n_events;
     double h;                       /* proposed next step [s] */
     double t_old;                   /* start of the last step: twst_ode_dense is valid on [t_old, t] */
@@ -128,7 +136,7 @@ struct twst_ode {
     double facold;
     double k[7][12];
     double cont[5][12];
-    double g[3];
+    double g[5];
 };
 twst_ode_options twst_ode_default_options(void);
 int twst_bump_road(const twst_bump *b, twst_road *road);
@@ -142,6 +150,7 @@ int twst_ode_dense(const twst_ode *s, double t, double *x);
 #define TWST6NL_NS 3
 #define TWST6NL_NOUT 23
 #define TWST6NL_NA 2
+#define TWST6NL_NE 5
 int twst6nl_rhs(const double *p, size_t n, const double *x, const double *y, const double *contact, double *xdot);
 int twst6nl_rhs_jac(const double *p, size_t n, const double *x, const double *y, const double *contact, double *J);
 int twst6nl_compression(const double *p, size_t n, const double *x, const double *y, double *g);
@@ -149,6 +158,7 @@ int twst6nl_outputs(const double *p, size_t n, const double *x, const double *y,
 int twst6nl_static(const double *p, double *x0, double *strut_force, double *tyre_force);
 int twst6nl_geometry(const double *p, double *contact);
 int twst6nl_tip_over(const double *p, double *lateral_accel_g, double *tilt_angle, double *roll_angle, double *compliant_accel_g, double *roll_stiffness);
+int twst6nl_tip_margin(const double *p, size_t n, const double *x, const double *y, double *margin);
 int twst6nl_ode_init(twst_ode *s, const double *p, const twst_road *road, const twst_ode_options *opt, double t0, const double *x0);
 int twst6nl_simulate(const double *p, const twst_road *road, const twst_ode_options *opt, size_t n, const double *t, double *x, size_t max_events, twst_event *events, size_t *n_events, long *stats);
 #define TWST2NL_NP 5
@@ -158,6 +168,7 @@ int twst6nl_simulate(const double *p, const twst_road *road, const twst_ode_opti
 #define TWST2NL_NT 1
 #define TWST2NL_NS 1
 #define TWST2NL_NOUT 6
+#define TWST2NL_NE 1
 int twst2nl_rhs(const double *p, size_t n, const double *x, const double *y, const double *contact, double *xdot);
 int twst2nl_rhs_jac(const double *p, size_t n, const double *x, const double *y, const double *contact, double *J);
 int twst2nl_compression(const double *p, size_t n, const double *x, const double *y, double *g);

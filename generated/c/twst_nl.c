@@ -1,6 +1,6 @@
 /*
  * generated — do not edit.  Written by `make derive` (python -m derive generate)
- * from template c/twst_nl.c.jinja; source hash 554dd01e12a4a259
+ * from template c/twst_nl.c.jinja; source hash bef04201874c78fd
  * (SHA-256 of derive/ and the pinned generator versions).
  * Operation counts per kernel, before CSE (every temporary expanded) -> after CSE (as emitted):
  *   twst6nl_rhs               713 ->    315
@@ -10,6 +10,7 @@
  *   twst6nl_static             46 ->     20
  *   twst6nl_geometry            6 ->      6
  *   twst6nl_tip_over          124 ->     42
+ *   twst6nl_tip_margin          385 ->     72
  *   twst2nl_rhs                42 ->     25
  *   twst2nl_rhs_jac            23 ->     13
  *   twst2nl_compression            7 ->      7
@@ -19,7 +20,7 @@
  */
 /* The time domain of twst: the nonlinear models (exact rotation, gravity, tyres that leave the road),
  * roads, and one generic Dormand-Prince 5(4) integrator with dense output and contact events.
- * Declared in twst.h; link with twst.c (twst_strerror) and -lm. */
+ * Declared in twst.h; compiles alone (it needs nothing of twst.c): link with -lm. */
 #include "twst.h"
 
 #include <math.h>
@@ -118,12 +119,14 @@ int twst_bump_road(const twst_bump *b, twst_road *road)
  * step factor 0.9 err^(-1/5) with PI stabilization (beta = 0.04), between 0.2 and 10.
  *
  * Events: the contact flags s->mode[i] are held during a step, so the right-hand side is smooth in
- * it.  After each accepted step every event function (a tyre's compression) is sampled on the dense
- * output at TWST_ODE_SAMPLES points; the first sample at which a flag disagrees with the sign of its
- * function (on the road, compression < 0; in the air, > 0) brackets a contact change, which is
- * located by the Illinois method on the dense output.  The step then ends at that time: the state is
- * the dense output there, the flag flips, and the next step restarts from it.  So no contact change
- * is stepped over, unless a tyre leaves and meets the road again within one sampling interval.
+ * it.  After each accepted step every event function (a tyre's compression; then, for a model with
+ * tip axes, each tip margin) is sampled on the dense output at TWST_ODE_SAMPLES points; the first
+ * sample at which a flag disagrees with the sign of its function (on the road, compression < 0; in
+ * the air, > 0; a watched tip margin < 0) brackets an event, which is located by the Illinois method
+ * on the dense output.  The step then ends at that time: the state is the dense output there, and
+ * either the contact flag flips and the next step restarts from it, or (a tip margin: the vehicle
+ * rolled over) the solver stops there for good (s->stopped).  So no event is stepped over, unless a
+ * function changes sign and back within one sampling interval.
  */
 #define TWST_ODE_SAMPLES 4
 #define TWST_ODE_SAFE 0.9
@@ -140,6 +143,7 @@ twst_ode_options twst_ode_default_options(void)
     o.h_max = 0.0;
     o.max_steps = 1000000L;
     o.bilateral = 0;
+    o.terminal = 1;
     return o;
 }
 
@@ -147,7 +151,7 @@ static int twst_ode_check_options(const twst_ode_options *o)
 {
     if (!isfinite(o->rtol) || !isfinite(o->atol) || !isfinite(o->h_max)) return TWST_ERR_NONFINITE;
     if (!(o->rtol >= 1e-13 && o->rtol <= 0.1) || !(o->atol > 0.0) || o->h_max < 0.0 || o->max_steps <= 0 ||
-        (o->bilateral != 0 && o->bilateral != 1))
+        (o->bilateral != 0 && o->bilateral != 1) || (o->terminal != 0 && o->terminal != 1))
         return TWST_ERR_OPTIONS;
     return TWST_OK;
 }
@@ -204,11 +208,12 @@ static int twst_ode_start(twst_ode *s)
     size_t i;
     int rc;
     if ((rc = s->events(s, s->t, s->x, s->g)) != TWST_OK) return rc;
-    for (i = 0; i < s->ne; ++i) {
-        s->mode[i] = (s->opt.bilateral || s->g[i] > 0.0) ? 1.0 : 0.0;
+    for (i = 0; i < s->ne; ++i) {  /* a tip margin not positive at the start (rolled over already): not watched */
+        s->mode[i] = ((i < s->nc && s->opt.bilateral) || s->g[i] > 0.0) ? 1.0 : 0.0;
         s->fired[i] = 0;
     }
     s->event = 0;
+    s->stopped = 0;
     s->n_steps = s->n_rejected = s->n_rhs = s->n_events = 0;
     s->facold = 1e-4;
     s->t_old = s->t;
@@ -248,9 +253,16 @@ int twst_ode_dense(const twst_ode *s, double t, double *x)
     return TWST_OK;
 }
 
-/* Is event function i, with value v, inconsistent with its contact flag? */
+/* Is event function i watched?  A contact unless the tyres are bilateral; a tip margin while its flag is 1. */
+static int twst_ode_watched(const twst_ode *s, size_t i)
+{
+    return i < s->nc ? !s->opt.bilateral : s->mode[i] > 0.5;
+}
+
+/* Is event function i, with value v, watched and inconsistent with its flag? */
 static int twst_ode_wrong(const twst_ode *s, size_t i, double v)
 {
+    if (!twst_ode_watched(s, i)) return 0;
     return s->mode[i] > 0.5 ? v < 0.0 : v > 0.0;
 }
 
@@ -292,10 +304,13 @@ static int twst_ode_locate(twst_ode *s, size_t i, double a, double ga, double b,
 static int twst_ode_find_event(twst_ode *s, double t_new, const double *g_new, double *t_event, double *x,
                                double *g)
 {
-    double g_lo[3], g_hi[3];
+    double g_lo[5], g_hi[5];
     double t_lo = s->t_old, t_hi = t_new, best = t_new;
     int j, rc;
     size_t i;
+    *t_event = t_new;
+    for (i = 0; i < s->ne && !twst_ode_watched(s, i); ++i) continue;
+    if (i == s->ne) return TWST_OK;  /* nothing watched (bilateral tyres and no tip margins) */
     for (i = 0; i < s->ne; ++i) g_lo[i] = s->g[i];
     for (j = 1; j <= TWST_ODE_SAMPLES; ++j) {
         int any = 0;
@@ -311,7 +326,6 @@ static int twst_ode_find_event(twst_ode *s, double t_new, const double *g_new, d
         for (i = 0; i < s->ne; ++i) g_lo[i] = g_hi[i];
         t_lo = t_hi;
     }
-    *t_event = t_new;
     if (j > TWST_ODE_SAMPLES) return TWST_OK;  /* no change */
     for (i = 0; i < s->ne; ++i) {
         double root;
@@ -337,13 +351,14 @@ int twst_ode_step(twst_ode *s, double t_stop)
     static const double d1 = -12715105075.0 / 11282082432.0, d3 = 87487479700.0 / 32700410799.0,
         d4 = -10690763975.0 / 1880347072.0, d5 = 701980252875.0 / 199316789632.0,
         d6 = -1453857185.0 / 822651844.0, d7 = 69997945.0 / 29380423.0;
-    double xs[12], xn[12], err[12], gn[3], xe[12], ge[3];
+    double xs[12], xn[12], err[12], gn[5], xe[12], ge[5];
     double (*k)[12];
     double h, h_proposed, t_new, t_event, brk, errn, fac11, fac;
     int rc, last, rejected = 0, attempts;
     size_t i;
 
     if (!s) return TWST_ERR_NULL;
+    if (s->stopped) return TWST_ERR_STOPPED;
     if (!isfinite(t_stop) || !(t_stop > s->t)) return TWST_ERR_TIMES;
     k = s->k;
     if (s->road && s->road->next_break) {
@@ -416,17 +431,20 @@ int twst_ode_step(twst_ode *s, double t_stop)
     ++s->n_steps;
     if ((rc = s->events(s, t_new, xn, gn)) != TWST_OK) return rc;
     t_event = t_new;
-    if (!s->opt.bilateral && (rc = twst_ode_find_event(s, t_new, gn, &t_event, xe, ge)) != TWST_OK) return rc;
+    if ((rc = twst_ode_find_event(s, t_new, gn, &t_event, xe, ge)) != TWST_OK) return rc;
     s->event = 0;
     for (i = 0; i < s->ne; ++i) s->fired[i] = 0;
     if (t_event < t_new) {
-        /* end the step at the contact change: flip every flag inconsistent there */
+        /* end the step at the event: flip every contact flag inconsistent there; a tip margin stops */
         twst_ode_interp(s, (t_event - s->t_old) / s->h_old, xe);
         if ((rc = s->events(s, t_event, xe, ge)) != TWST_OK) return rc;
         for (i = 0; i < s->ne; ++i) {
             if (twst_ode_wrong(s, i, ge[i]) || (ge[i] == 0.0 && twst_ode_wrong(s, i, gn[i]))) {
                 s->fired[i] = s->mode[i] > 0.5 ? -1 : 1;
-                s->mode[i] = s->mode[i] > 0.5 ? 0.0 : 1.0;
+                if (i < s->nc)
+                    s->mode[i] = s->mode[i] > 0.5 ? 0.0 : 1.0;
+                else
+                    s->stopped = 1;
                 ++s->n_events;
                 s->event = 1;
             }
@@ -446,7 +464,8 @@ int twst_ode_step(twst_ode *s, double t_stop)
 }
 
 /* Integrate an initialized solver through the n output times t[] (t[0] = s->t), writing the states into
- * x[n][nx] and the contact changes into events[]. */
+ * x[n][nx] and the events into events[]; after a terminal event, the samples after its time are not
+ * written. */
 static int twst_ode_run(twst_ode *s, size_t n, const double *t, double *x, size_t max_events, twst_event *events,
                         size_t *n_events)
 {
@@ -473,6 +492,7 @@ static int twst_ode_run(twst_ode *s, size_t n, const double *t, double *x, size_
                 events[ne].direction = s->fired[i];
                 *n_events = ++ne;
             }
+            if (s->stopped) return TWST_OK;
         }
     }
     return TWST_OK;
@@ -1124,6 +1144,47 @@ static void twst6nl_tip_over_kernel(const double *p, double *lateral_accel_g, do
     roll_stiffness[1] = t9;
 }
 
+/* Rollover margin about each tip axis: the terminal event function of a simulation.
+ * 385 operations before CSE, 72 after. */
+static void twst6nl_tip_margin_kernel(const double *p, const double *x, const double *y, double *margin)
+{
+    const double p_L1 = p[9];
+    const double p_L2 = p[10];
+    const double p_b = p[11];
+    const double p_h = p[12];
+    const double x_theta = x[1];
+    const double x_alpha = x[2];
+    (void)y;
+    const double t0 = cos(x_alpha);
+    const double t1 = p_L1*t0;
+    const double t2 = p_L2*t0 + t1;
+    const double t3 = (t2*t2);
+    const double t4 = cos(x_theta);
+    const double t5 = p_b*t4;
+    const double t6 = sin(x_alpha);
+    const double t7 = sin(x_theta);
+    const double t8 = t6*t7;
+    const double t9 = p_L1*t8;
+    const double t10 = p_L2*t8 + t9;
+    const double t11 = t10 - t5;
+    const double t12 = (t11*t11) + t3;
+    const double t13 = -p_h*t0*t7 + t9;
+    const double t14 = t13*t2;
+    const double t15 = -p_h*t6 - t1;
+    const double t16 = p_b*t7;
+    const double t17 = t4*t6;
+    const double t18 = p_L1*t17;
+    const double t19 = p_L2*t17 + t18;
+    const double t20 = -t16 - t19;
+    const double t21 = -t15*t2;
+    const double t22 = -p_h*t0*t4 + t18;
+    const double t23 = t10 + t5;
+    const double t24 = (t23*t23) + t3;
+    const double t25 = t16 - t19;
+    margin[0] = atan2((t11*t15 + t14)/sqrt(t12), -t20*(t11*t13 - t20*t22 + t21)/(t12 + (t20*t20)) - t22);
+    margin[1] = atan2((-t14 - t15*t23)/sqrt(t24), -t22 - t25*(t13*t23 + t21 - t22*t25)/(t24 + (t25*t25)));
+}
+
 int twst6nl_rhs(const double *p, size_t n, const double *x, const double *y, const double *contact, double *xdot)
 {
     int rc, pass;
@@ -1284,8 +1345,32 @@ int twst6nl_tip_over(const double *p, double *lateral_accel_g, double *tilt_angl
     return TWST_OK;
 }
 
+int twst6nl_tip_margin(const double *p, size_t n, const double *x, const double *y, double *margin)
+{
+    int rc, pass;
+    size_t j;
+    double margin_[2];
+    if (!p) return TWST_ERR_NULL;
+    if (n > 0 && (!x || !y || !margin)) return TWST_ERR_NULL;
+    if ((rc = twst6nl_check_p(p)) != TWST_OK) return rc;
+    if (n > 0 && !twst_nl_finite(n * 12, x)) return TWST_ERR_NONFINITE;
+    if (n > 0 && !twst_nl_finite(n * 3, y)) return TWST_ERR_NONFINITE;
+    /* pass 0: every result finite?  pass 1: write them (so that a failing call writes nothing) */
+    for (pass = 0; pass < 2; ++pass) {
+        for (j = 0; j < n; ++j) {
+            twst6nl_tip_margin_kernel(p, x + j * 12, y + j * 3, margin_);
+            if (pass == 0) {
+                if (!twst_nl_finite(2, margin_)) return TWST_ERR_RESULT;
+            } else {
+                twst_nl_copy(2, margin_, margin + j * 2);
+            }
+        }
+    }
+    return TWST_OK;
+}
+
 /* The model as a system for the integrator: road heights from s->road (flat if NULL), contact flags
- * s->mode, event functions = the tyres' compressions. */
+ * s->mode, event functions = the tyres' compressions, then (a model with tip axes) the tip margins. */
 static int twst6nl_road(const twst_ode *s, double t, double *y)
 {
     size_t i;
@@ -1311,6 +1396,12 @@ static int twst6nl_ode_events(const twst_ode *s, double t, const double *x, doub
     int rc;
     if ((rc = twst6nl_road(s, t, y)) != TWST_OK) return rc;
     twst6nl_compression_kernel(s->p, x, y, g);
+    if (s->opt.terminal) {
+        twst6nl_tip_margin_kernel(s->p, x, y, g + 3);
+    } else {
+        size_t i;
+        for (i = 3; i < 5; ++i) g[i] = 1.0;  /* never falls: not a terminal event */
+    }
     return TWST_OK;
 }
 
@@ -1327,7 +1418,8 @@ int twst6nl_ode_init(twst_ode *s, const double *p, const twst_road *road, const 
     if (x0 && !twst_nl_finite(12, x0)) return TWST_ERR_NONFINITE;
     twst6nl_static_kernel(p, xs, strut, tyre);
     s->nx = 12;
-    s->ne = 3;
+    s->ne = 5;
+    s->nc = 3;
     s->rhs = twst6nl_ode_rhs;
     s->events = twst6nl_ode_events;
     twst_nl_copy(13, p, s->p);
@@ -1605,7 +1697,7 @@ int twst2nl_static(const double *p, double *x0, double *strut_force, double *tyr
 }
 
 /* The model as a system for the integrator: road heights from s->road (flat if NULL), contact flags
- * s->mode, event functions = the tyres' compressions. */
+ * s->mode, event functions = the tyres' compressions, then (a model with tip axes) the tip margins. */
 static int twst2nl_road(const twst_ode *s, double t, double *y)
 {
     size_t i;
@@ -1648,6 +1740,7 @@ int twst2nl_ode_init(twst_ode *s, const double *p, const twst_road *road, const 
     twst2nl_static_kernel(p, xs, strut, tyre);
     s->nx = 4;
     s->ne = 1;
+    s->nc = 1;
     s->rhs = twst2nl_ode_rhs;
     s->events = twst2nl_ode_events;
     twst_nl_copy(5, p, s->p);

@@ -1,6 +1,6 @@
 /*
  * generated — do not edit.  Written by `make derive` (python -m derive generate)
- * from template fmu/fmi2_functions.c.jinja; source hash 554dd01e12a4a259
+ * from template fmu/fmi2_functions.c.jinja; source hash bef04201874c78fd
  * (SHA-256 of derive/ and the pinned generator versions).
  */
 /* The FMI 2.0 interface of a twst model, Model Exchange and Co-Simulation in one shared library (the
@@ -134,6 +134,7 @@ static const char *fmu_strerror(int code)
     case TWST_ERR_OPTIONS: return "an integrator option or road description is out of range";
     case TWST_ERR_STEPS: return "the integrator needed more steps than allowed or its step size fell to round-off";
     case TWST_ERR_EVENTS: return "more contact changes than the event buffer holds";
+    case TWST_ERR_STOPPED: return "the solver has stopped at a terminal event (the vehicle rolled over: its CG passed over a tip axis); set it up again to go on";
     default: return "unknown error";
     }
 }
@@ -899,6 +900,7 @@ static int fmu_restart(fmu_instance *in)
     opt.rtol = in->tolerance;
     opt.atol = FMU_ATOL_PER_RTOL * in->tolerance;
     opt.max_steps = 1000000000L;
+    opt.terminal = 0;  /* as in Model Exchange (whose event indicators are the tyres'), integrate past a rollover */
     ++in->restarts;
     i = fmu_model_ode_init(&in->ode, in->p, &in->road, &opt, in->time, in->x);
     if (i == TWST_OK) in->ode_ready = in->ode_live = 1;

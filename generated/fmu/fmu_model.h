@@ -1,6 +1,6 @@
 /*
  * generated — do not edit.  Written by `make derive` (python -m derive generate)
- * from template fmu/fmu_model.h.jinja; source hash 554dd01e12a4a259
+ * from template fmu/fmu_model.h.jinja; source hash bef04201874c78fd
  * (SHA-256 of derive/ and the pinned generator versions).
  */
 /* The interface between the FMI part written once for every model (fmi2_functions.c) and the part

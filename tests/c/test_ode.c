@@ -84,6 +84,84 @@ static void test_stepping(void)
     expect(twst_ode_step(NULL, 1.0) == TWST_ERR_NULL, "NULL solver");
 }
 
+/* The signed horizontal distance [m] of the CG from the vertical plane through the front and rear-right
+ * contacts, the contacts turned with the body (R = Rx(theta) Ry(-alpha), as tests/reference_vehicle.py
+ * writes it): positive on the vehicle's side of the axis, zero when the CG is over it.  Written here. */
+static double cg_inside_right_axis(const double *p, const double *x)
+{
+    const double th = x[TWST6NL_X_THETA], al = x[TWST6NL_X_ALPHA];
+    const double L1 = p[TWST6NL_P_L1], L2 = p[TWST6NL_P_L2], b = p[TWST6NL_P_B], h = p[TWST6NL_P_H];
+    const double ct = cos(th), st = sin(th), ca = cos(al), sa = sin(-al);
+    /* R = Rx(th) Ry(-al): rows of the product */
+    const double R[3][3] = {{ca, 0.0, sa}, {st * sa, ct, -st * ca}, {-ct * sa, st, ct * ca}};
+    const double f[3] = {L1, 0.0, -h}, r[3] = {-L2, -b, -h};
+    double F[2], Rr[2], ux, uy;
+    int i;
+    for (i = 0; i < 2; ++i) {
+        F[i] = R[i][0] * f[0] + R[i][1] * f[1] + R[i][2] * f[2];
+        Rr[i] = R[i][0] * r[0] + R[i][1] * r[1] + R[i][2] * r[2];
+    }
+    ux = Rr[0] - F[0];
+    uy = Rr[1] - F[1];
+    return -(ux * (0.0 - F[1]) - uy * (0.0 - F[0])) / sqrt(ux * ux + uy * uy);
+}
+
+/* A tall, narrow vehicle thrown by a high bump rolls over: the integration ends there, at the terminal
+ * event of its tip margin, and nothing after it is written. */
+static void test_rollover(void)
+{
+    double p[TWST6NL_NP], t[201], x[201][TWST6NL_NX];
+    twst_bump b = rear_left_bump(60.0);
+    twst_road road;
+    twst_ode s, before;
+    twst_ode_options o = twst_ode_default_options();
+    twst_event ev[8];
+    size_t n_ev = 0, i, j, last = 0;
+    long stats[4];
+    int rc, written = 1, untouched = 1, terminal = 0;
+    memcpy(p, P6, sizeof p);
+    p[TWST6NL_P_B] = 0.3;
+    p[TWST6NL_P_H] = 3.0;
+    b.height = 0.5;
+    for (i = 0; i < 201; ++i) {
+        t[i] = 0.005 * (double)i;
+        for (j = 0; j < TWST6NL_NX; ++j) x[i][j] = 7.0;
+    }
+    expect(twst_bump_road(&b, &road) == TWST_OK, "rollover: bump road");
+    rc = twst6nl_simulate(p, &road, NULL, 201, t, &x[0][0], 8, ev, &n_ev, stats);
+    expect(rc == TWST_OK && n_ev >= 1, "rollover: simulate");
+    if (n_ev >= 1) last = n_ev - 1;
+    for (i = 0; i < n_ev; ++i) terminal += ev[i].index >= TWST6NL_NT;
+    expect(terminal == 1 && ev[last].index == TWST6NL_NT + TWST6NL_A_REAR_LEFT && ev[last].direction == -1 &&
+           ev[last].t > 0.0 && ev[last].t < 1.0, "the last event: rolled over about the axis lifting rear-left");
+    for (i = 0; i < 201; ++i)
+        for (j = 0; j < TWST6NL_NX; ++j) {
+            if (t[i] <= ev[last].t) written &= x[i][j] != 7.0;
+            else untouched &= x[i][j] == 7.0;
+        }
+    expect(written && untouched, "the samples up to the rollover written, none after it");
+    /* stepped by hand: the solver stops at the same instant, with the CG over the axis */
+    expect(twst6nl_ode_init(&s, p, &road, NULL, 0.0, NULL) == TWST_OK, "rollover: init");
+    while (!s.stopped && twst_ode_step(&s, t[200]) == TWST_OK) continue;
+    expect(s.stopped && s.event && s.fired[TWST6NL_NT + TWST6NL_A_REAR_LEFT] == -1 && s.t == ev[last].t,
+           "stepped by hand: stopped at the rollover");
+    expect(fabs(cg_inside_right_axis(p, s.x)) < 1e-9 && cg_inside_right_axis(p, x[0]) > 0.1,
+           "there the CG is over the tip axis (computed here), at the start well inside it");
+    memcpy(&before, &s, sizeof s);
+    expect(twst_ode_step(&s, t[200]) == TWST_ERR_STOPPED && memcmp(&before, &s, sizeof s) == 0,
+           "a stopped solver refuses to step and is unchanged");
+    /* terminal = 0: integrated on, through the ground */
+    o.terminal = 0;
+    rc = twst6nl_simulate(p, &road, &o, 201, t, &x[0][0], 8, ev, &n_ev, stats);
+    terminal = 0;
+    for (i = 0; i < n_ev; ++i) terminal += ev[i].index >= TWST6NL_NT;
+    expect(rc == TWST_OK && terminal == 0 && cg_inside_right_axis(p, x[200]) < 0.0,
+           "terminal = 0: no terminal event, the CG ends beyond the axis");
+    o.terminal = 2;
+    expect(twst6nl_simulate(p, &road, &o, 201, t, &x[0][0], 8, ev, &n_ev, stats) == TWST_ERR_OPTIONS,
+           "terminal must be 0 or 1");
+}
+
 static void test_bad_input(void)
 {
     twst_bump b = rear_left_bump(30.0);
@@ -198,5 +276,6 @@ int main(void)
     test_corner_stepping();
     test_bad_input();
     test_state_functions();
+    test_rollover();
     return expect_report(-1);
 }

@@ -7,6 +7,14 @@ located as roots of each tyre's compression on the dense output, no step
 across a change or across the bump's edges), sampled every ``dt`` seconds;
 every output comes from the generated output function at those samples.
 
+The model holds until the vehicle rolls over: once the CG has passed over a
+tip axis the body would go on turning through the ground.  The integration
+therefore ends there (the terminal event of the generated integrator: a tip
+margin, the rollover angle less the body's roll about the axis, falls
+through zero, located like a contact change), and every figure is of the
+crossing up to that instant: ``rolled_over`` is true and
+``rolled_over_at_s`` says when.
+
 Figures (``CrossingFigures``), all from the compiled code:
 
 * peak |roll|, |pitch|, |heave|: the largest sample, refined by the parabola
@@ -19,7 +27,8 @@ Figures (``CrossingFigures``), all from the compiled code:
 * the smallest, over the crossing and both rear tyres, of the quasi-static
   lateral acceleration that would lift a rear tyre (0: one was off the road);
 * rolled over: did the body's roll about a tip axis, from its exact
-  attitude, pass the static threshold atan(d/h) (the CG over the axis)?
+  attitude, reach the static threshold atan(d/h) (the CG over the axis)?
+  When, and about which axis;
 * the static tip-over thresholds of the rigid vehicle (and with roll
   compliance).
 """
@@ -61,8 +70,8 @@ def crossing(model, p, road: road_wheels.BumpUnderWheels, duration: float | None
     t = np.arange(n + 1) * dt
     if t[-1] < end:
         t = np.append(t, end)
-    sim = model.simulate(p, t, road, rtol=rtol, atol=atol)
-    y = road.heights(t)
+    sim = model.simulate(p, t, road, rtol=rtol, atol=atol)  # ends at a rollover: sim.t up to it
+    y = road.heights(sim.t)
     return Crossing(model, np.asarray(p, dtype=float), road, sim, y, model.outputs(p, sim.x, y))
 
 
@@ -101,28 +110,41 @@ def airborne_intervals(sim: Simulation, tyre: str, t_end: float) -> list:
 
 @dataclass
 class CrossingFigures:
+    """The figures of one crossing (up to a rollover, if there was one).  The
+    stability figures (None for a model without tip axes, such as the 2-DOF
+    corner: never a NaN) need a CG height and tip axes."""
     peak_roll_deg: float
     peak_pitch_deg: float
     peak_heave_m: float
     airborne_s: dict  # tyre -> seconds in the air
     min_tyre_force_N: dict  # tyre -> smallest normal force
-    max_abs_ltr: float
-    min_lift_lateral_accel_g: float
+    max_abs_ltr: float | None
+    min_lift_lateral_accel_g: float | None
     rolled_over: bool
-    max_tip_roll_deg: float  # the largest roll about a tip axis
+    max_tip_roll_deg: float | None  # the largest roll about a tip axis
     tip_over: dict  # static thresholds: lateral_accel_g, tilt_angle_deg, roll_about_tip_axis_deg, compliant
     events: list
+    rolled_over_at_s: float | None = None  # when the CG passed over a tip axis (the integration ended there)
+    rolled_over_axis: str | None = None  # the tip axis, named after the tyre it lifts
+    simulated_s: float = 0.0  # the time the figures cover, from the first wheel meeting the bump
 
     def as_json(self) -> dict:
-        return {
+        out = {
             "peak_roll_deg": self.peak_roll_deg, "peak_pitch_deg": self.peak_pitch_deg,
             "peak_heave_m": self.peak_heave_m, "airborne_s": self.airborne_s,
             "min_tyre_force_N": self.min_tyre_force_N, "tip_over": self.tip_over,
             "min_lift_lateral_accel_g": self.min_lift_lateral_accel_g, "rolled_over": self.rolled_over,
+            "rolled_over_at_s": self.rolled_over_at_s, "rolled_over_axis": self.rolled_over_axis,
+            "simulated_s": self.simulated_s,
             "max_abs_ltr": self.max_abs_ltr, "max_tip_roll_deg": self.max_tip_roll_deg,
             "contact_changes": [{"t_s": t, "tyre": n, "change": "touch-down" if d > 0 else "lift-off"}
                                 for t, n, d in self.events],
         }
+        if not self.tip_over:  # a model without tip axes has no stability figures: omitted, never NaN
+            for key in ("tip_over", "min_lift_lateral_accel_g", "rolled_over", "rolled_over_at_s", "rolled_over_axis",
+                        "max_abs_ltr", "max_tip_roll_deg"):
+                del out[key]
+        return out  # rolled_over_at_s, rolled_over_axis: null when the vehicle did not roll over
 
 
 def static_thresholds(model, p) -> dict:
@@ -147,23 +169,32 @@ def figures(c: Crossing) -> CrossingFigures:
         f = np.abs(c.output(name))
         return refined_extreme(t, f) * scale
 
+    end = c.sim.end
     air, low = {}, {}
     for tyre in m.tyre_names:
-        air[tyre] = float(sum(b - a for a, b in airborne_intervals(c.sim, tyre, t[-1])))
+        air[tyre] = float(sum(b - a for a, b in airborne_intervals(c.sim, tyre, end)))
         force = c.output("tyre_force" + (f"_{tyre}" if m.nt > 1 else ""))
         low[tyre] = 0.0 if air[tyre] > 0 or np.any(force <= 0) else max(0.0, refined_extreme(t, force, largest=False))
     axes = m.info["tip_axes"]
-    if axes:
-        th = m.tip_over(c.p)
-        lift = np.stack([c.output(f"lift_accel_{ax['lifts']}") for ax in axes])
-        min_lift = 0.0 if np.any(lift <= 0) else min(refined_extreme(t, row, largest=False) for row in lift)
-        tip = np.stack([c.output(f"tip_roll_{ax['lifts']}") for ax in axes])
-        worst = [refined_extreme(t, row) for row in tip]
-        rolled = bool(any(w > a for w, a in zip(worst, th["roll_angle"])))
-        ltr = float(np.max(np.abs(c.output("ltr")))) if "ltr" in m.output_names else float("nan")
-        thresholds = static_thresholds(m, c.p)
-        max_tip = float(np.degrees(max(worst)))
-    else:
-        min_lift, rolled, ltr, thresholds, max_tip = float("nan"), False, float("nan"), {}, float("nan")
+    stop = c.sim.rolled_over
+    if not axes:  # no CG height or tip axes (the 2-DOF corner): no stability figures
+        return CrossingFigures(peak(roll, 180 / np.pi), peak(pitch, 180 / np.pi), peak(heave), air, low, None, None,
+                               False, None, {}, list(c.sim.events), simulated_s=float(end))
+    th = m.tip_over(c.p)
+    lift = np.stack([c.output(f"lift_accel_{ax['lifts']}") for ax in axes])
+    min_lift = 0.0 if np.any(lift <= 0) else min(refined_extreme(t, row, largest=False) for row in lift)
+    tip = np.stack([c.output(f"tip_roll_{ax['lifts']}") for ax in axes])
+    worst = [refined_extreme(t, row) for row in tip]
+    # the located terminal event decides: the roll about its axis reached the threshold there; without one no
+    # roll did (a sampled peak's parabola can overshoot the threshold by its O(dt^4) error: clipped)
+    crit = [float(a) for a in th["roll_angle"]]
+    worst = [min(w, a) for w, a in zip(worst, crit)]
+    if stop is not None:
+        k = [ax["name"] for ax in axes].index(stop[1])
+        worst[k] = crit[k]
+    rolled = stop is not None
+    ltr = float(np.max(np.abs(c.output("ltr")))) if "ltr" in m.output_names else None
     return CrossingFigures(peak(roll, 180 / np.pi), peak(pitch, 180 / np.pi), peak(heave), air, low, ltr,
-                           float(min_lift), rolled, max_tip, thresholds, list(c.sim.events))
+                           float(min_lift), rolled, float(np.degrees(max(worst))), static_thresholds(m, c.p),
+                           list(c.sim.events), None if stop is None else float(stop[0]),
+                           None if stop is None else stop[1], float(end))

@@ -10,7 +10,8 @@ from ..io import files, params, tables
 from . import common
 
 HELP = ("the nonlinear 6-DOF vehicle (exact rotation, gravity, tyres that leave the road) over one bump in time, "
-        "with its stability figures; roll is positive when the left side rises")
+        "with its stability figures; roll is positive when the left side rises. The model holds until the vehicle "
+        "rolls over (its CG passes over a tip axis): a crossing ends there, and its figures are up to then")
 
 # the first CSV columns, in this order (issue 8); then every other output of the model
 FIRST = ("heave", "roll", "pitch")
@@ -86,9 +87,19 @@ def text_report(model, ps, road, speed_kmh, c, f) -> list:
               f"static tip-over threshold (rigid vehicle): {th['lateral_accel_g']:.3f} g, tilt-table angle "
               f"{th['tilt_angle_deg']:.1f} deg, roll about the tip axis {th['roll_about_tip_axis_deg']:.1f} deg; "
               f"with suspension roll compliance {th['compliant_lateral_accel_g']:.3f} g",
-              f"rolled over: {'YES' if f.rolled_over else 'no'} (largest roll about a tip axis "
-              f"{f.max_tip_roll_deg:.2f} deg of {th['roll_about_tip_axis_deg']:.1f})"]
+              rolled_over_line(model, f)]
     return lines
+
+
+def rolled_over_line(model, f) -> str:
+    th = f.tip_over
+    if not f.rolled_over:
+        return (f"rolled over: no (largest roll about a tip axis {f.max_tip_roll_deg:.2f} deg of "
+                f"{th['roll_about_tip_axis_deg']:.1f})")
+    ax = next(a for a in model.info["tip_axes"] if a["name"] == f.rolled_over_axis)
+    return (f"rolled over: YES at t = {f.rolled_over_at_s:.4f} s, about the tip axis through the "
+            f"{' and '.join(ax['through'])} contacts (the CG passed over it, lifting {ax['lifts']}); the model does "
+            "not hold past it, so the crossing ends there and every figure above is up to then")
 
 
 def run(args) -> int:
@@ -157,10 +168,11 @@ def add(sub) -> None:
                    "side rises), pitch_deg (nose up), tyre_force_front_N, tyre_force_rear_left_N, "
                    "tyre_force_rear_right_N (total normal forces, never negative), then wheel displacements, "
                    "suspension deflections (extension +), tyre compressions, contact flags (1 on the road), ltr, "
-                   "lift_accel_*_g and tip_roll_*_deg")
+                   "lift_accel_*_g and tip_roll_*_deg; after a rollover the history ends at the last sample before it")
     c.add_argument("--plot", metavar="FILE.png", help="write the time histories as a PNG")
     c.add_argument("--json", action="store_true", help="print the figures as one JSON object: peak_roll_deg, "
                    "peak_pitch_deg, peak_heave_m, airborne_s and min_tyre_force_N (by tyre), tip_over "
                    "(lateral_accel_g, tilt_angle_deg, roll_about_tip_axis_deg, ...), min_lift_lateral_accel_g, "
-                   "rolled_over, ...")
+                   "rolled_over, rolled_over_at_s and rolled_over_axis (null unless it rolled over), simulated_s "
+                   "(the time the figures cover: up to the rollover, if there was one), ...")
     c.set_defaults(func=run)

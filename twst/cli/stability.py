@@ -10,7 +10,8 @@ from .crossing import add_common, load_model_and_bump
 MAX_CROSSINGS = 20_000  # parameter sets x speeds of one run (each a crossing: about 1 ms to 10 ms)
 
 HELP = ("stability over one bump for every parameter set of the file and every speed: peak roll, time in the "
-        "air, smallest lift-off lateral acceleration (roll is positive when the left side rises)")
+        "air, smallest lift-off lateral acceleration (roll is positive when the left side rises); a crossing in which "
+        "the vehicle rolls over ends there (the model does not hold past it), and its figures are up to then")
 
 
 def rows(model, st) -> tuple:
@@ -19,15 +20,16 @@ def rows(model, st) -> tuple:
     header = (["set"] + [tables.column(q["name"], q["unit"]) for q in model.parameters] +
               ["speed_km_h", "peak_roll_deg", "peak_pitch_deg", "peak_heave_m"] +
               [f"airborne_{t}_s" for t in tyres] + [f"min_tyre_force_{t}_N" for t in tyres] +
-              ["max_abs_ltr", "min_lift_lateral_accel_g", "rolled_over", "max_tip_roll_deg",
-               "tip_lateral_accel_g", "tip_tilt_angle_deg", "tip_roll_about_axis_deg", "tip_compliant_lateral_accel_g"])
+              ["max_abs_ltr", "min_lift_lateral_accel_g", "rolled_over", "rolled_over_at_s", "simulated_s",
+               "max_tip_roll_deg", "tip_lateral_accel_g", "tip_tilt_angle_deg", "tip_roll_about_axis_deg", "tip_compliant_lateral_accel_g"])
     out = []
     for pt in st.points:
         f = pt.figures
         th = f.tip_over
         out.append([pt.set, *pt.p, pt.speed_kmh, f.peak_roll_deg, f.peak_pitch_deg, f.peak_heave_m,
                     *(f.airborne_s[t] for t in tyres), *(f.min_tyre_force_N[t] for t in tyres), f.max_abs_ltr,
-                    f.min_lift_lateral_accel_g, int(f.rolled_over), f.max_tip_roll_deg, th["lateral_accel_g"],
+                    f.min_lift_lateral_accel_g, int(f.rolled_over), f.rolled_over_at_s, f.simulated_s,
+                    f.max_tip_roll_deg, th["lateral_accel_g"],
                     th["tilt_angle_deg"], th["roll_about_tip_axis_deg"], th["compliant_lateral_accel_g"]])
     return header, out
 
@@ -50,7 +52,8 @@ def run(args) -> int:
     st = common.computing(stability.stability, model, sets, varied, args.road, height, length, speeds,
                           duration=args.duration, source=ps.path)
     header, table = rows(model, st)
-    common.computing(tables.check_finite, [v for r in table for v in r], "stability figures", source=ps.path)
+    common.computing(tables.check_finite, [v for r in table for v in r if v is not None], "stability figures",
+                     source=ps.path)  # None: an empty cell (rolled_over_at_s of a crossing that did not roll over)
     text = tables.csv_text(header, table) if csv_target else None
     out = common.reporter(csv_target) if not args.json else (lambda *a: None)
     if args.json:
@@ -59,7 +62,8 @@ def run(args) -> int:
         f"{length:g} m under {args.road}; roll positive when the left side rises")
     shown = [[pt.set, f"{pt.speed_kmh:.1f}", pt.figures.peak_roll_deg, pt.figures.peak_pitch_deg,
               max(pt.figures.airborne_s.values()), pt.figures.min_lift_lateral_accel_g,
-              "ROLLED OVER" if pt.figures.rolled_over else ""] for pt in st.points]
+              f"ROLLED OVER at {pt.figures.rolled_over_at_s:.3f} s" if pt.figures.rolled_over else ""]
+             for pt in st.points]
     out(tables.text_table([("set", "", ""), ("speed", "km/h", ""), ("peak roll", "deg", ".3f"),
                            ("peak pitch", "deg", ".3f"), ("longest in the air", "s", ".4f"),
                            ("min lift accel", "g", ".3f"), ("", "", "")], shown[:40])
@@ -89,7 +93,9 @@ def add(sub) -> None:
     add_common(s, "each crossing")
     s.add_argument("--speed-kmh", required=True, metavar="A:B:N", help="speeds over the bump in km/h, N from A to "
                    "B (or one speed V)")
-    s.add_argument("--csv", metavar="FILE", help="write one row per parameter set and speed (- for standard output)")
+    s.add_argument("--csv", metavar="FILE", help="write one row per parameter set and speed (- for standard output); "
+                   "rolled_over (1 or 0), rolled_over_at_s (empty unless it rolled over) and simulated_s (the time "
+                   "the row's figures cover)")
     s.add_argument("--plot", metavar="DIR", help="write the stability map (stability_map.png: peak roll, time in "
                    "the air and smallest lift-off lateral acceleration against speed, one curve per parameter set)")
     s.add_argument("--json", action="store_true", help="print a list of objects, one per parameter set and speed, "

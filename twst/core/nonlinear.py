@@ -7,12 +7,14 @@ calls of :class:`twst.core.compiled.CompiledModel` dispatch on each function's
 calling form from ``generated/model_info.json``:
 
 * functions of the state (form p_n_x): ``rhs``, ``rhs_jac``, ``compression``,
-  ``outputs`` take one parameter vector (NP,) and arrays of states x (..., NX),
+  ``outputs``, ``tip_margin`` take one parameter vector (NP,) and arrays of states x (..., NX),
   road heights y (..., NY) and, for the right-hand side, contact flags
   (..., NT) (None: on the road exactly where the compression is positive);
 * functions of p (form p): ``static``, ``geometry``, ``tip_over``;
 * ``simulate`` (form simulate): the generated Dormand-Prince integrator with
-  contact events, from the static equilibrium over a road.
+  contact events, from the static equilibrium over a road; for a model with
+  tip axes it ends where the vehicle rolls over (its CG passes over a tip
+  axis: the terminal event), since the model does not hold past it.
 
 State x = (q, q'), in the order of ``state_names``; roll positive when the
 left side rises.
@@ -33,11 +35,14 @@ DEFAULT_ATOL = 1e-10
 
 @dataclass
 class Simulation:
-    """A time history from :meth:`NonlinearModel.simulate`."""
-    t: np.ndarray  # (n,) output times [s]
+    """A time history from :meth:`NonlinearModel.simulate`.  After a rollover
+    (``rolled_over``) it holds the output times up to it only."""
+    t: np.ndarray  # (n,) output times [s] (up to the rollover, if there was one)
     x: np.ndarray  # (n, NX) state at each time
-    events: list  # (time [s], tyre name, +1 met the road | -1 left it), in time order
+    events: list  # contact changes: (time [s], tyre name, +1 met the road | -1 left it), in time order
     stats: dict  # steps, rejected, rhs, events
+    rolled_over: tuple | None = None  # (time [s], tip axis name): the terminal event, where the integration ended
+    end: float = 0.0  # the time the integration reached [s]: the last output time, or the rollover
 
 
 class NonlinearModel(CompiledModel):
@@ -76,6 +81,11 @@ class NonlinearModel(CompiledModel):
         """Every output (``output_names``), shape (..., NOUT)."""
         return self._points("outputs", p, x, y)
 
+    def tip_margin(self, p, x, y) -> np.ndarray:
+        """Per tip axis (``tip_axes``), the rollover angle atan(d/h) less the body's
+        roll about the axis [rad]: positive while the CG is inside it, shape (..., NA)."""
+        return self._points("tip_margin", p, x, y)
+
     # ------------------------------------------------------------ functions of p
     def static(self, p) -> dict:
         """The static equilibrium: state x0 (NX,), strut preloads (NS,) and tyre loads (NT,) [N]."""
@@ -96,13 +106,15 @@ class NonlinearModel(CompiledModel):
     # ------------------------------------------------------------ time domain
     def simulate(self, p, t, road=None, rtol: float = DEFAULT_RTOL, atol: float = DEFAULT_ATOL,
                  h_max: float = 0.0, max_steps: int = 1_000_000, max_events: int = 10_000,
-                 bilateral: bool = False) -> Simulation:
+                 bilateral: bool = False, terminal: bool = True) -> Simulation:
         """Integrate from the static equilibrium at t[0] through the output
         times t (non-decreasing) over a road (an object with ``to_c(ffi, lib)``
         returning a cffi ``twst_road *`` and what it keeps alive, e.g.
         :class:`twst.road.wheels.BumpUnderWheels`; None: a flat road).
         ``bilateral``: the tyres never leave the road and may pull (the linear
-        tyre of the paper's equations), no contact changes."""
+        tyre of the paper's equations), no contact changes.  ``terminal``: end
+        where the vehicle rolls over (a model with tip axes); the result then
+        holds the output times up to that instant only."""
         ffi, lib = _lib()
         fn = self._api["simulate"]
         p = self.params(p)
@@ -112,7 +124,8 @@ class NonlinearModel(CompiledModel):
         if t.ndim != 1 or not np.all(np.isfinite(t)) or np.any(np.diff(t) < 0):
             raise TwstError(f"{self.name}.simulate: output times must be a finite, non-decreasing 1-D array")
         opt = ffi.new("twst_ode_options *")
-        opt.rtol, opt.atol, opt.h_max, opt.max_steps, opt.bilateral = rtol, atol, h_max, max_steps, int(bilateral)
+        opt.rtol, opt.atol, opt.h_max, opt.max_steps = rtol, atol, h_max, max_steps
+        opt.bilateral, opt.terminal = int(bilateral), int(terminal)
         c_road, keep = (ffi.NULL, None) if road is None else road.to_c(ffi, lib)
         x = np.empty((t.size, self.nx))
         events = ffi.new("twst_event[]", max_events)
@@ -123,8 +136,16 @@ class NonlinearModel(CompiledModel):
                                       stats)
         del keep
         self._check(rc, None, p)
-        ev = [(events[i].t, self.tyre_names[events[i].index], events[i].direction) for i in range(n_events[0])]
-        return Simulation(t, x, ev, dict(zip(("steps", "rejected", "rhs", "events"), list(stats))))
+        raw = [(events[i].t, events[i].index, events[i].direction) for i in range(n_events[0])]
+        ev = [(te, self.tyre_names[i], d) for te, i, d in raw if i < self.nt]
+        stop = [(te, self.info["tip_axes"][i - self.nt]["name"]) for te, i, _ in raw if i >= self.nt]
+        end = float(t[-1]) if t.size else 0.0
+        if stop:  # the C wrote the samples at times up to the rollover, no others
+            end = stop[0][0]
+            n = int(np.searchsorted(t, end, side="right"))
+            t, x = t[:n], x[:n]
+        return Simulation(t, x, ev, dict(zip(("steps", "rejected", "rhs", "events"), list(stats))),
+                          stop[0] if stop else None, end)
 
 
 def _docstring(name: str, info: dict) -> str:

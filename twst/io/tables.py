@@ -50,6 +50,8 @@ def csv_text(header, rows) -> str:
     w = csv.writer(buf, lineterminator="\n")
     w.writerow(header)
     for r in rows:
+        if not isinstance(r, dict) and len(r) != len(header):
+            raise ValueError(f"csv_text: {len(header)} columns, a row has {len(r)}")
         w.writerow([_cell(r[h]) for h in header] if isinstance(r, dict) else [_cell(v) for v in r])
     return buf.getvalue()
 

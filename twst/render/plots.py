@@ -145,7 +145,9 @@ def crossing_6dof(c, f, title: str):
     ax.plot(c.t, np.degrees(c.output("pitch")), "C2", label="pitch (nose up +) [deg]")
     ax.set_ylabel("angle [deg]")
     ax.legend(fontsize=8, loc="lower right")
-    a1.set_title(f"{title}\npeak roll {f.peak_roll_deg:.2f} deg, pitch {f.peak_pitch_deg:.2f} deg", fontsize=10)
+    rolled = (f"; ROLLED OVER at {f.rolled_over_at_s:.3f} s (the CG passed over a tip axis): the crossing ends there"
+              if f.rolled_over else "")
+    a1.set_title(f"{title}\npeak roll {f.peak_roll_deg:.2f} deg, pitch {f.peak_pitch_deg:.2f} deg{rolled}", fontsize=10)
     for tyre in m.tyre_names:
         a2.plot(c.t, c.output(f"tyre_force_{tyre}"), label=f"{tyre} (in the air {f.airborne_s[tyre]:.3f} s)")
     a2.axhline(0.0, color="r", lw=1)

@@ -264,7 +264,9 @@ def _stability(out: Path, studies) -> list:
     head = [[f"{w} rad/s ({v:.1f} km/h)", f"{f.peak_roll_deg:.2f}", f"{f.peak_pitch_deg:.2f}",
              f"{f.peak_heave_m:.3f}", ", ".join(f"{t} {a:.3f}" for t, a in f.airborne_s.items()),
              ", ".join(f"{t} {n:.0f}" for t, n in f.min_tyre_force_N.items()), f"{f.max_abs_ltr:.2f}",
-             f"{f.min_lift_lateral_accel_g:.3f}", f"{'yes' if f.rolled_over else 'no'} ({f.max_tip_roll_deg:.1f} deg)"]
+             f"{f.min_lift_lateral_accel_g:.3f}",
+             f"yes, at {f.rolled_over_at_s:.3f} s (the crossing ends there)" if f.rolled_over
+             else f"no ({f.max_tip_roll_deg:.1f} deg)"]
             for w, v, _, f in st.headline]
     sens = [[s.what, f"{s.low:.4g}-{s.high:.4g} {s.unit}",
              f"{s.airborne['low'][0]:.3f}-{s.airborne['low'][1]:.3f} / {s.airborne['high'][0]:.3f}-"

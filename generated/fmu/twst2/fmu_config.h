@@ -1,6 +1,6 @@
 /*
  * generated — do not edit.  Written by `make derive` (python -m derive generate)
- * from template fmu/fmu_config.h.jinja; source hash 554dd01e12a4a259
+ * from template fmu/fmu_config.h.jinja; source hash bef04201874c78fd
  * (SHA-256 of derive/ and the pinned generator versions).
  */
 /* twst2.fmu: sizes and identity of the model twst2nl (TWST rear corner, 2-DOF, nonlinear: gravity and a tyre that leaves the road). */
@@ -8,7 +8,7 @@
 #define TWST_FMU_CONFIG_H
 
 #define FMU_MODEL_IDENTIFIER "twst2"
-#define FMU_GUID "{c5412fce-722a-46e0-a12e-6274819b9270}"
+#define FMU_GUID "{25097e51-7e6a-47c9-b987-bdf8323cd734}"
 #define FMU_NP   5  /* parameters */
 #define FMU_NY   1  /* inputs: road heights */
 #define FMU_NX   4  /* continuous states */

@@ -1,6 +1,6 @@
 /*
  * generated — do not edit.  Written by `make derive` (python -m derive generate)
- * from template fmu/fmu_config.h.jinja; source hash 554dd01e12a4a259
+ * from template fmu/fmu_config.h.jinja; source hash bef04201874c78fd
  * (SHA-256 of derive/ and the pinned generator versions).
  */
 /* twst6.fmu: sizes and identity of the model twst6nl (TWST 6-DOF, nonlinear: exact body rotation, gravity, tyres that leave the road). */
@@ -8,7 +8,7 @@
 #define TWST_FMU_CONFIG_H
 
 #define FMU_MODEL_IDENTIFIER "twst6"
-#define FMU_GUID "{3b938a73-a93e-4471-9aeb-269ec13593fe}"
+#define FMU_GUID "{6def98a9-ceae-4011-9217-0b2cc13e86f5}"
 #define FMU_NP   13  /* parameters */
 #define FMU_NY   3  /* inputs: road heights */
 #define FMU_NX   12  /* continuous states */
