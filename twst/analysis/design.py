@@ -66,6 +66,7 @@ import numpy as np
 from ..io import params as params_mod
 from ..road import iso8608
 from . import nlp, ride, sweep
+from .sets import set_label
 
 TYRE_LOAD_RATIO = 1 / 3  # RMS dynamic tyre load <= static load / 3 (lift-off probability 0.13 %, Gaussian)
 TRAVEL_FRACTION = 1 / 3  # RMS suspension travel <= travel_m / 3
@@ -309,11 +310,6 @@ def road_of(table) -> iso8608.Road:
     return iso8608.Road(table.gd0, iso8608.WAVINESS, iso8608.DEFAULT_BAND)
 
 
-def _label(model, p, names) -> str:
-    units = {q["name"]: q["unit"] for q in model.parameters}
-    return ", ".join(f"{n} = {p[model.index(n)]:,.6g} {units[n]}" for n in names)
-
-
 def problem_from(ps, model) -> Problem:
     """The design problem of a parameter file's [design] table for ``model``."""
     table_name = params_mod.table_of(model.name)
@@ -331,7 +327,7 @@ def problem_from(ps, model) -> Problem:
     vals = {n: (v[:1] if n in bounds else v) for n, v in values.items()}
     _, sets = sweep.parameter_grid(vals, model.parameter_names)
     varied = [n for n in model.parameter_names if len(vals[n]) > 1]
-    labels = [_label(model, p, varied) for p in sets] if varied else ["one parameter set"]
+    labels = [set_label(model, p, varied) for p in sets]
     names = list(bounds)
     return Problem(model, sets, names, [bounds[n][0] for n in names], [bounds[n][1] for n in names],
                    road_of(table), table.speeds_kmh, table.travel_m, table.sag_m, labels)

@@ -11,12 +11,6 @@ from ..io import params
 from .sweep import parameter_grid
 
 
-def table_of(model) -> str:
-    """The parameter file's table that holds ``model``'s parameters."""
-    tables = {**{m: t for t, m in params.MODEL_TABLES.items()}, **{m: t for t, m in params.NONLINEAR_TABLES.items()}}
-    return tables[model.name]
-
-
 def _is_nonlinear(model) -> bool:
     return model.name in params.NONLINEAR_TABLES.values()
 
@@ -25,7 +19,7 @@ def table_values(model, ps, needed_by: str | None = None) -> dict:
     """name -> list of values of ``model``'s table; for a nonlinear model every
     one of its parameters is required (a missing one is one ParamError line
     naming the file, the key and ``needed_by``)."""
-    table = table_of(model)
+    table = params.table_of(model.name)
     if _is_nonlinear(model):
         return ps.nonlinear(table, needed_by or f"model {model.name}")
     return ps.values(table)
