@@ -229,6 +229,27 @@ def test_frf_plot_labels_each_set_by_what_differs_and_both_panels_have_legends(t
     assert (tmp_path / "f.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
+def test_frf_plot_shows_the_lag_the_csv_writes(tmp_path, monkeypatch, captured_figures):
+    """The phase panel plots each output's lag in the CSV's convention (behind the road, in (-180, 180]), not an
+    unwrapped phase of its own: the body of the corner lags by more than 180 deg above its resonances."""
+    (tmp_path / "one.toml").write_text(GOOD)
+    monkeypatch.chdir(tmp_path)
+    assert main(["frf", "--params", "one.toml", "--omega", "1:400:400", "--csv", "f.csv", "--plot", "f.png"]) == 0
+    (fig,) = captured_figures
+    rows = _csv(tmp_path / "f.csv")
+    header = rows[0]
+    phase = fig.axes[1]
+    assert "(-180, 180]" in phase.get_ylabel()
+    for line in phase.get_lines():
+        name = line.get_label()
+        csv_lag = np.array([float(r[header.index(f"{name}_per_x3_lag_deg")]) for r in rows[1:]])
+        drawn = np.asarray(line.get_ydata(), dtype=float)
+        shown = ~np.isnan(drawn)  # the line is broken where the lag wraps
+        assert shown.sum() >= len(drawn) - 3 and np.allclose(drawn[shown], csv_lag[shown], rtol=0, atol=1e-6), name
+    x1 = np.array([float(r[header.index("x1_per_x3_lag_deg")]) for r in rows[1:]])
+    assert np.any(np.abs(np.diff(x1)) > 180)  # it wraps: an unwrapped phase would differ from the CSV
+
+
 def test_frf_plot_of_one_set_labels_the_outputs(tmp_path, monkeypatch, captured_figures):
     monkeypatch.chdir(tmp_path)
     assert main(["frf", "--params", "rickshaw", "--omega", "1:40:20", "--plot", "f.png"]) == 0

@@ -13,8 +13,8 @@ from reference_vehicle import RICKSHAW
 from twst.analysis import crossing as crossing_mod
 from twst.analysis import design, ride
 from twst.core import description, nonlinear
+from twst.core import modes as modes_mod
 from twst.core.compiled import CompiledModel
-from twst.render import modes as draw_modes
 from twst.road import iso8608
 from twst.road.wheels import bump_under
 
@@ -104,7 +104,8 @@ def test_ride_design_and_mode_pictures_do_not_depend_on_output_names(rng, tmp_pa
     fa, fb = (pr.figures(pr.start * 1.1, grad=True) for pr in problems)
     np.testing.assert_array_equal(problems[0].y(fa), problems[1].y(fb))
     np.testing.assert_array_equal(problems[0].dy(fa), problems[1].dy(fb))
-    assert [g[:3] for g in draw_modes.geometry(model, p[0])] == [g[:3] for g in draw_modes.geometry(other, p[0])]
+    assert [g[:3] for g in modes_mod.strut_geometry(model, p[0])] == [g[:3] for g in
+                                                                      modes_mod.strut_geometry(other, p[0])]
 
 
 def test_crossing_figures_do_not_depend_on_output_names(monkeypatch):

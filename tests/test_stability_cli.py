@@ -166,6 +166,73 @@ def test_study_maps_table_1_loads_by_the_inverse_renaming(study):
                                                                  for w in (15.95, 18.18)]
 
 
+def _newton_euler_case(study, spring, corner_mass, omega):
+    """One claim case recomputed here: the body mass from Table 1's corner mass by the inverse of
+    m1_corner = m1 L1 / (2 (L1 + L2)), the inertias scaled with it, the bump under the rear-left wheel, and the
+    independent Newton-Euler integration (tests/reference_vehicle.py) with the CG's distance from either tip axis
+    as a terminal event.  Returns (rear-left time in the air [s], peak |roll| [deg], rolled over)."""
+    from reference_vehicle import bump_road, cg_inside_axis, simulate
+    from twst.road.wheels import bump_under
+    v = dict(study.vehicle)
+    m1 = 2 * (v["L1"] + v["L2"]) * corner_mass / v["L1"]
+    scale = m1 / v["m1"]
+    v.update(m1=m1, k2=spring, Ixx=v["Ixx"] * scale, Iyy=v["Iyy"] * scale)
+    p = np.array([v[n] for n in twst.TWST6NL.parameter_names])
+    speed = omega * study.bump[1] / (2 * math.pi)
+    road = bump_under(twst.TWST6NL, p, "rear_left", *study.bump, speed)
+    fn, breaks = bump_road(*study.bump, speed, road.start, road.under)
+    t_end = road.last_leaves + 2.0
+
+    def inside(s):
+        return min(cg_inside_axis(p, s, ("front", "rear_right")), cg_inside_axis(p, s, ("front", "rear_left")))
+
+    events, x = simulate(p, fn, breaks, t_end, np.arange(0.0, t_end, 1e-3), rtol=1e-9, atol=1e-11, stop=inside)
+    rolled = bool(events) and events[-1][1] == "stop"
+    end = events[-1][0] if rolled else t_end
+    air, left = 0.0, None
+    for t, i, d in events:
+        if i != 1:  # the rear-left tyre
+            continue
+        if d < 0:
+            left = t
+        else:
+            air, left = air + t - left, None
+    air += (end - left) if left is not None else 0.0
+    return air, float(np.degrees(np.max(np.abs(x[:, 1])))), rolled
+
+
+def test_the_6dof_claims_follow_from_an_independent_newton_euler_computation(study):
+    """The cases that decide each of the paper's stability claims, recomputed with the independent
+    Newton-Euler reference: their figures agree with the study's, and each verdict follows from the
+    recomputed figures by the claim's own rule (unsafe: the rear-left tyre leaves the road or the vehicle
+    rolls over)."""
+    claims = {c.id: c for c in study.claims}
+    loads = sorted({c.corner_mass for c in study.cases})
+    ke = {(c.corner_mass, c.omega): c for c in study.cases if c.spring == 68600}
+    ref = {key: _newton_euler_case(study, 68600, *key) for key in ke}
+    for key, (air, roll, rolled) in ref.items():
+        f = ke[key].figures
+        assert math.isclose(f.airborne_s["rear_left"], air, rel_tol=1e-4, abs_tol=1e-9), key
+        assert math.isclose(f.peak_roll_deg, roll, rel_tol=1e-3) and f.rolled_over == rolled, key
+    # stiff spring, 3-4 occupants, 15.95 rad/s: unsafe in every case?
+    unsafe = [ref[(m, 15.95)][0] > 0 or ref[(m, 15.95)][2] for m in loads[-2:]]
+    assert claims["unsafe_ke"].verdict == ("reproduced" if all(unsafe) else "not reproduced")
+    # the stiff spring is worse at 15.95 than at 18.18 rad/s: longer in the air and more roll
+    air_w = {w: max(ref[(m, w)][0] for m in loads) for w in (15.95, 18.18)}
+    roll_w = {w: max(ref[(m, w)][1] for m in loads) for w in (15.95, 18.18)}
+    worse = air_w[15.95] > air_w[18.18] and roll_w[15.95] > roll_w[18.18]
+    assert claims["worse_1595_6dof"].verdict == ("reproduced" if worse else "not reproduced")
+    # the 'safe' springs: one unsafe case refutes the claim; the study's longest flight among them, recomputed
+    mid = [c for c in study.cases if 48000 <= c.spring <= 51000]
+    longest = max(mid, key=lambda c: c.figures.airborne_s["rear_left"])
+    air, _, rolled = _newton_euler_case(study, longest.spring, longest.corner_mass, longest.omega)
+    assert math.isclose(longest.figures.airborne_s["rear_left"], air, rel_tol=1e-4, abs_tol=1e-9)
+    if air > 0 or rolled:
+        assert claims["safe_mid"].verdict == "not reproduced"
+    else:  # the longest flight is none: no case of these springs leaves the road
+        assert claims["safe_mid"].verdict == "reproduced" and all(not c.unsafe for c in mid)
+
+
 def test_report_section_shows_the_study(study, tmp_path):
     from twst.render import report
     parts = report._stability(tmp_path, {"stability": study})
@@ -175,8 +242,8 @@ def test_report_section_shows_the_study(study, tmp_path):
     for w, v, _, f in study.headline:
         assert f"{w} rad/s ({v:.1f} km/h)" in page and f"{f.peak_roll_deg:.2f}" in page
         assert f"rear_left {f.airborne_s['rear_left']:.3f}" in page
-    for c in study.claims:
-        assert c.verdict in ("reproduced", "not reproduced") and c.computed in page.replace("&#x27;", "'")
+    for c in study.claims:  # the verdicts themselves: test_the_6dof_claims_follow_from_an_independent_...
+        assert c.computed in page.replace("&#x27;", "'") and c.verdict in page
     from twst.paper.stability import ESTIMATES
     assert [s.name for s in study.sensitivity] == [e[0] for e in ESTIMATES]
     for s in study.sensitivity:

@@ -41,13 +41,19 @@ def plot_curves(model, sets, varied, H, b):
     """What the plot shows for road input b: one set -> every output that is a
     motion (not a force); several -> the first output, one curve per set (at
     most MAX_CURVES), labelled by the parameters that differ between sets.
-    Returns (curves [(label, response, unit)], number of sets shown)."""
+    Returns (curves [(label, magnitude, lag [deg], unit)], number of sets
+    shown); the lag is the CSV's (``lag_deg``)."""
+    from ..analysis.steady_state import lag_deg
     units = {o["name"]: o["unit"] for o in model.info["outputs"]}
+
+    def curve(label, h, unit):
+        return label, np.abs(h), lag_deg(h), unit
+
     if len(sets) == 1:
-        return [(o, H[0, :, a, b], units[o]) for a, o in enumerate(model.output_names) if units[o] != "N"], 1
+        return [curve(o, H[0, :, a, b], units[o]) for a, o in enumerate(model.output_names) if units[o] != "N"], 1
     first = model.output_names[0]
     shown = min(len(sets), MAX_CURVES)
-    return [(f"{first}: {set_label(model, sets[s], varied)}", H[s, :, 0, b], units[first])
+    return [curve(f"{first}: {set_label(model, sets[s], varied)}", H[s, :, 0, b], units[first])
             for s in range(shown)], shown
 
 

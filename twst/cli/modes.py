@@ -60,11 +60,13 @@ def run(args) -> int:
         if len(sets) > 20:
             print(f"\n... {len(sets) - 20} more sets (--json lists them all)")
     if plot_dir:
+        from ..core.modes import strut_geometry
         from ..render import modes as draw
         shown = min(len(sets), MAX_PLOTTED_SETS)
         with files.staged_dir(plot_dir) as stage:
-            written = [f for s in range(shown) for f in draw.mode_pictures(model, sets[s], m, (s,), stage,
-                                                                           prefix=f"set{s}_" if len(sets) > 1 else "")]
+            written = [f for s in range(shown)
+                       for f in draw.mode_pictures(model, strut_geometry(model, sets[s]), m, (s,), stage,
+                                                   prefix=f"set{s}_" if len(sets) > 1 else "")]
         out(f"wrote {len(written)} mode pictures to {plot_dir}" +
             (f" (sets 0-{shown - 1} of {len(sets)})" if shown < len(sets) else ""))
     return 0

@@ -209,3 +209,24 @@ def poles(model, p) -> np.ndarray:
     the pairing of :func:`modes`: what a frequency grid needs to find the
     resonances."""
     return np.linalg.eigvals(model.ss(p)[0])
+
+
+def strut_geometry(model, p) -> list:
+    """Where each strut is, for drawing a mode of parameter set p (NP,): per
+    strut (name, x, y, top (NQ,), wheel coordinate index), read off the
+    compiled model rather than typed: a strut's deflection output is (strut
+    top) - (wheel), so the strut top's vertical displacement is that output's
+    row of the ``ss`` output matrix plus the wheel coordinate (``top``, its
+    coefficients on q); its coefficients on the pitch and roll coordinates
+    (the coordinates' roles in the model data) are the strut's longitudinal
+    and lateral position x and y [m]."""
+    C = model.ss(p)[2][:, : model.nq]
+    pitch, roll = model.find_coordinate("pitch"), model.find_coordinate("roll")
+    out = []
+    for s in model.info["struts"]:
+        top = C[model.output_index("deflection", s["name"])].copy()
+        wq = model.find_coordinate("wheel_hop", s["wheel"])
+        top[wq] += 1.0
+        out.append((s["name"], float(top[pitch]) if pitch is not None else 0.0,
+                    float(top[roll]) if roll is not None else 0.0, top, wq))
+    return out

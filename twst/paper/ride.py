@@ -13,17 +13,19 @@ springs are the file's.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
 from ..analysis import ride as ride_mod
 from ..core.compiled import MODELS
+from ..core.modes import strut_geometry
 from ..io import params
 from ..road import bump, iso8608
 
 TWST2, TWST6 = MODELS["twst2"], MODELS["twst6"]
 CLASSES = ("B", "C", "D")
+CURVE_CLASSES = ("A", "B", "C", "D", "E")  # drawn against speed
 CURVE_SPEEDS_KMH = np.linspace(10.0, 80.0, 36)
 DEFAULT_SPEED_KMH = 50.0  # when the file has neither excitation frequencies nor a bump speed
 
@@ -40,6 +42,9 @@ class ModesStudy:
     vehicle_params: np.ndarray | None
     vehicle: object | None  # Modes of the 6-DOF vehicle
     vehicle_source: str
+    pictured: tuple = ()  # (spring, load) index of the corner set whose modes are drawn: stiffest, heaviest
+    corner_struts: list = field(default_factory=list)  # strut geometry of that set (twst.core.modes.strut_geometry)
+    vehicle_struts: list = field(default_factory=list)  # and of the vehicle
 
 
 @dataclass
@@ -56,6 +61,9 @@ class RoughRoadStudy:
     bump_ratio: np.ndarray | None  # (omegas, springs, loads): sweep tyre-force amplitude / static load
     story: list  # sentences, computed from the numbers
     bump_speed_kmh: float | None = None
+    springs: list = field(default_factory=list)  # k1 [N/m], in the order of the sets' first axis
+    curve_roads: dict = field(default_factory=dict)  # "class X" -> RideResult over CURVE_SPEEDS_KMH, classes A-E
+    curve_cases: list = field(default_factory=list)  # (spring, load) indices drawn against speed
 
 
 def _corner_grid(ps):
@@ -79,7 +87,10 @@ def modes_study(ps) -> ModesStudy:
     else:
         vp = np.array(params.load_preset("rickshaw").single("vehicle"))
         source = "the rickshaw preset (these parameters have no 6-DOF vehicle; the paper gives none)"
-    return ModesStudy(sets, corner, springs, loads, load_labels, m2, ps.bump.get("length"), vp, TWST6.modes(vp), source)
+    k1 = list(ps.values("corner")["k1"])
+    pictured = (int(np.argmax(k1)), int(np.argmax(loads)))  # the stiffest spring with the heaviest load, by value
+    return ModesStudy(sets, corner, springs, loads, load_labels, m2, ps.bump.get("length"), vp, TWST6.modes(vp), source,
+                      pictured, strut_geometry(TWST2, sets[pictured]), strut_geometry(TWST6, vp))
 
 
 def paper_speeds(ps):
@@ -115,30 +126,54 @@ def _same_order(a) -> bool:
     return bool(np.all(order == order[:, :1]))
 
 
+def _range(x) -> str:
+    """A relative change as a signed percentage range: '+3% to +9%'."""
+    lo, hi = float(np.min(x)), float(np.max(x))
+    return f"{lo:+.0%}" if f"{lo:+.0%}" == f"{hi:+.0%}" else f"{lo:+.0%} to {hi:+.0%}"
+
+
 def _story(st: RoughRoadStudy) -> list:
+    """The section's sentences, each stating what the numbers show (and only that)."""
     c = st.results["C"]
     a_w, ratio = c.a_w, c.tyre_load_ratio[..., 0]  # (springs, loads, speeds)
-    best, worst = int(np.argmin(a_w[..., -1].mean(axis=1))), int(np.argmax(a_w[..., -1].mean(axis=1)))
     sl = st.spring_labels
+    loads = np.asarray(st.loads, dtype=float)
+    light, heavy = int(np.argmin(loads)), int(np.argmax(loads))
+    heaviest_two = np.argsort(loads)[-2:]
+    springs = np.asarray(st.springs, dtype=float) if st.springs else np.arange(len(sl), dtype=float)
+    stiffest = int(np.argmax(springs))
+    best, worst = int(np.argmin(a_w[..., -1].mean(axis=1))), int(np.argmax(a_w[..., -1].mean(axis=1)))
     out = []
     if len(sl) > 1:
-        same = _same_order(a_w) and _same_order(ratio) and np.array_equal(np.argsort(a_w, axis=0),
-                                                                           np.argsort(ratio, axis=0))
-        da = a_w[worst] / a_w[best] - 1
-        dr = ratio[worst] / ratio[best] - 1
+        comfort_order, holding_order = np.argsort(a_w, axis=0), np.argsort(ratio, axis=0)
+        agree = np.all(comfort_order == holding_order, axis=0)  # per (load, speed)
+        same = _same_order(a_w) and _same_order(ratio) and bool(agree.all())
+        order = ("the same for comfort and for road holding at every speed and load" if same else
+                 f"for comfort as for road holding in {int(agree.sum())} of {agree.size} speed and load cases")
         others = [j for j in range(len(sl)) if j not in (best, worst)]
         spread = max(float(np.max(np.abs(a_w[j] / a_w[best] - 1))) for j in others) if others else 0.0
-        out.append(f"Random road: on every class, at every speed and load the springs rank "
-                   f"{'the same' if same else 'nearly the same'} for comfort and for road holding: "
-                   f"{sl[best]} best, {sl[worst]} worst. {sl[worst]} raises a_w by {da.min():.0%}-{da.max():.0%} and "
-                   f"the RMS tyre-load ratio by {dr.min():.0%}-{dr.max():.0%} over {sl[best]}; the other springs stay "
-                   f"within {spread:.1%} of {sl[best]} in a_w.")
+        out.append(f"Random road: the springs rank {order} (every class alike: each RMS figure scales with "
+                   f"sqrt(Gd(n0))); by the mean a_w at {st.speeds_kmh[-1]:.1f} km/h {sl[best]} is best and "
+                   f"{sl[worst]} worst. Against {sl[best]}, {sl[worst]} changes a_w by {_range(a_w[worst] / a_w[best] - 1)} "
+                   f"and the RMS tyre-load ratio by {_range(ratio[worst] / ratio[best] - 1)}"
+                   + (f"; the other springs stay within {spread:.1%} of {sl[best]} in a_w." if others else "."))
     lo, hi = c.a_w.min(), c.a_w.max()
     from ..analysis import iso2631
+    by_load = a_w[:, heavy] / a_w[:, light] - 1  # (springs, speeds): heaviest against lightest
+    if light == heavy:
+        load_text = ""
+    elif np.all(by_load < 0):
+        load_text = (f" Heavier loads ride better: from the lightest to the heaviest load a_w changes by "
+                     f"{_range(by_load)} for every spring and speed.")
+    elif np.all(by_load > 0):
+        load_text = (f" Heavier loads ride worse: from the lightest to the heaviest load a_w changes by "
+                     f"{_range(by_load)} for every spring and speed.")
+    else:
+        load_text = (f" The load does not act one way: from the lightest to the heaviest load a_w changes by "
+                     f"{_range(by_load)}, depending on the spring and speed.")
     out.append(f"Comfort on class C at the paper's speeds: a_w = {lo:.2f}-{hi:.2f} m/s^2 "
                f"({iso2631.comfort(lo)} to {iso2631.comfort(hi)}); every RMS figure scales with sqrt(Gd(n0)), so "
-               "class B halves these numbers and class D doubles them. Heavier loads ride better: a_w falls by "
-               f"{1 - a_w[:, -1].mean() / a_w[:, 0].mean():.0%} from the lightest to the heaviest load.")
+               "class B halves these numbers and class D doubles them." + load_text)
     p = {k: r.lift_off_probability[..., 0] for k, r in st.results.items()}
     out.append("Road holding on the random road: the largest RMS dynamic tyre load is "
                + ", ".join(f"{st.results[k].tyre_load_ratio.max():.2f}" + f" of the static load on class {k}"
@@ -148,32 +183,64 @@ def _story(st: RoughRoadStudy) -> list:
                "linear model: once it is no longer small the tyre does leave the road now and then, and the linear "
                "figures stop describing the vehicle.")
     if st.bump_ratio is not None:
-        b = st.bump_ratio  # (omegas, springs, loads)
-        heavy = slice(-2, None)
-        worst_bump = int(np.argmax(b[:, :, heavy].mean(axis=(0, 2))))
-        corr = np.corrcoef(b.reshape(len(st.omegas), -1), ratio.transpose(2, 0, 1).reshape(len(st.omegas), -1))
-        n = len(st.omegas)
-        r_vals = [corr[i, n + i] for i in range(n)]
-        out.append(f"Over the bump the tyre leaves the road for every spring and load (tyre-force amplitude "
-                   f"{b.min():.1f}-{b.max():.1f} times the static load at "
-                   + " and ".join(f"{w:g}" for w in st.omegas) + " rad/s): the bump alone is "
-                   f"beyond the linear model. With the two heaviest loads {sl[worst_bump]} is the worst spring over "
-                   f"the bump{' too' if worst_bump == worst else ''}, so both roads tell the paper's story that the "
-                   f"stiffest spring is the one to avoid{'' if worst_bump == worst else ' (not on the random road)'}. "
-                   "Where they part is the load: over the bump the ratio of "
-                   f"{sl[worst_bump]} goes from " + ", ".join(
-                       f"{b[i, worst_bump, 0]:.1f} (lightest load) to {b[i, worst_bump, -1]:.1f} (heaviest) at "
-                       f"{w:g} rad/s" for i, w in enumerate(st.omegas))
-                   + f", as the load moves its resonance; on the random road (class C, {st.speeds_kmh[-1]:.1f} km/h) "
-                   f"it goes from {ratio[worst_bump, 0, -1]:.2f} to {ratio[worst_bump, -1, -1]:.2f}, since the static load grows faster than the dynamic one "
-                   f"(correlation of the two ratios over the {b[0].size} springs and loads: "
-                   + ", ".join(f"{r:+.2f}" for r in r_vals) + " at the two speeds).")
+        out.append(_bump_sentence(st, ratio, worst, stiffest, light, heavy, heaviest_two))
     tr = c.travel_rms[..., 0]
-    out.append(f"Suspension travel: RMS {1e3 * tr.min():.1f}-{1e3 * tr.max():.1f} mm on class C, the same for every "
-               f"spring to a relative {float(np.max(np.abs(tr / tr[:1] - 1))):.0e}: on a road of white velocity "
-               "(ISO 8608, w = 2) the quarter car's travel variance is G (m1 + m2) / 4c whatever the spring; only the "
-               "load and the damper set it.")
+    spread = float(np.max(tr.max(axis=0) / tr.min(axis=0) - 1))  # between the springs, at each load and speed
+    if spread < 1e-3:
+        travel = (f"the same for every spring to a relative {spread:.0e}: on a road of white velocity (ISO 8608, "
+                  "w = 2) the quarter car's travel variance is G (m1 + m2) / 4c whatever the spring; only the load "
+                  "and the damper set it.")
+    else:
+        travel = f"it differs between the springs by up to {spread:.1%} at the same load and speed."
+    out.append(f"Suspension travel: RMS {1e3 * tr.min():.1f}-{1e3 * tr.max():.1f} mm on class C; " + travel)
     return out
+
+
+def _bump_sentence(st, ratio, worst, stiffest, light, heavy, heaviest_two) -> str:
+    """Road holding over the bump (the sweep's tyre-force amplitude / static load) against the random road."""
+    b = st.bump_ratio  # (omegas, springs, loads)
+    sl = st.spring_labels
+    lifted, cases = int(np.sum(b > 1)), b.size
+    at = " and ".join(f"{w:g}" for w in st.omegas) + " rad/s"
+    amplitude = f"tyre-force amplitude {b.min():.2g}-{b.max():.2g} times the static load at {at}"
+    if lifted == cases:
+        text = (f"Over the bump the tyre leaves the road for every spring and load ({amplitude}): the bump alone "
+                "is beyond the linear model.")
+    elif lifted:
+        text = (f"Over the bump the tyre leaves the road in {lifted} of {cases} cases of spring, load and speed "
+                f"({amplitude}): there the bump is beyond the linear model.")
+    else:
+        text = (f"Over the bump the tyre stays on the road for every spring and load ({amplitude}): the linear "
+                "model holds over it.")
+    if len(sl) < 2:
+        return text
+    worst_bump = int(np.argmax(b[:, :, heaviest_two].mean(axis=(0, 2))))
+    if worst_bump == worst:
+        agree = f"{sl[worst_bump]} is the worst spring over the bump too"
+        agree += (", so both roads tell the paper's story that the stiffest spring is the one to avoid."
+                  if worst_bump == stiffest else f", though it is not the stiffest ({sl[stiffest]}), as the paper "
+                  "has it.")
+    else:
+        agree = (f"{sl[worst_bump]} is the worst spring over the bump, {sl[worst]} on the random road: the roads "
+                 "disagree on the spring to avoid.")
+    text += f" With the two heaviest loads {agree}"
+    if light == heavy:
+        return text
+    over = ", ".join(f"{b[i, worst_bump, light]:.2f} (lightest load) to {b[i, worst_bump, heavy]:.2f} (heaviest) at "
+                     f"{w:g} rad/s" for i, w in enumerate(st.omegas))
+    r_light, r_heavy = ratio[worst_bump, light, -1], ratio[worst_bump, heavy, -1]
+    rises = [b[i, worst_bump, heavy] > b[i, worst_bump, light] for i in range(len(st.omegas))]
+    trend = "falls" if r_heavy < r_light else "rises"
+    why = " (the static load grows faster than the dynamic one)" if r_heavy < r_light else ""
+    n = len(st.omegas)
+    corr = np.corrcoef(b.reshape(n, -1), ratio.transpose(2, 0, 1)[:n].reshape(n, -1))
+    r_vals = ", ".join(f"{corr[i, n + i]:+.2f}" for i in range(n))
+    load_agrees = all(rises) == (r_heavy > r_light) and len(set(rises)) == 1
+    text += (f" {'They agree' if load_agrees else 'They part'} on the load: over the bump the ratio of "
+             f"{sl[worst_bump]} goes from {over}; on the random road (class C, {st.speeds_kmh[-1]:.1f} km/h) it "
+             f"{trend} from {r_light:.2f} to {r_heavy:.2f}{why} (correlation of the two ratios over the "
+             f"{b[0].size} springs and loads: {r_vals}).")
+    return text
 
 
 def rough_road_study(ps, sw=None) -> RoughRoadStudy:
@@ -182,8 +249,11 @@ def rough_road_study(ps, sw=None) -> RoughRoadStudy:
     c = ride_mod.ride(TWST2, sets, iso8608.road_class("C"), speeds)
     results = {k: c.on_road(iso8608.road_class(k)) for k in CLASSES}
     curves = ride_mod.ride(TWST2, sets, iso8608.road_class("C"), CURVE_SPEEDS_KMH)
+    curve_roads = {f"class {x}": curves.on_road(iso8608.road_class(x)) for x in CURVE_CLASSES}
     k1 = list(ps.values("corner")["k1"])
+    heavy = int(np.argmax(loads))
+    cases = sorted({(int(np.argmax(k1)), heavy), (int(np.argmin(k1)), heavy)})  # stiffest and softest, heaviest load
     st = RoughRoadStudy(sets, springs, load_labels, loads, m2, speeds, omegas, results, curves,
-                        _bump_ratios(sw, omegas, k1, loads, m2), [], ps.bump.get("speed_kmh"))
+                        _bump_ratios(sw, omegas, k1, loads, m2), [], ps.bump.get("speed_kmh"), k1, curve_roads, cases)
     st.story = _story(st)
     return st

@@ -45,6 +45,8 @@ from .claims import Claim
 SIX = MODELS["twst6nl"]
 PAPER_OMEGAS = (15.95, 18.18)  # rad/s: Table 1 ('computed' [1]) and eq. (12)
 WHEELS = "rear_left"  # one rear wheel over the bump: the paper's stability case
+TYRE = WHEELS  # the tyre over the bump (a one-wheel set is named after its tyre)
+TYRE_TEXT = TYRE.replace("_", "-")
 KE = 68600.0
 SAFE_RANGE = (48000.0, 51000.0)
 MAP_SPEEDS = np.linspace(5.0, 60.0, 56)  # km/h
@@ -88,7 +90,7 @@ class Sensitivity:
     unit: str
     verdicts: dict  # "low"/"high" -> {claim id: verdict}
     flips: list  # claim ids whose verdict differs from the estimate's
-    airborne: dict  # "low"/"high" -> (min, max) rear-left airborne time over the claim cases [s]
+    airborne: dict  # "low"/"high" -> (min, max) airborne time of TYRE over the claim cases [s]
     closest: dict  # "low"/"high" -> largest roll about a tip axis over the claim cases / its threshold
 
 
@@ -165,52 +167,90 @@ def _spring(c) -> str:
     return f"{c.label} {c.spring:,.0f} N/m".strip()
 
 
+def _airborne(cs) -> list:
+    return [c.figures.airborne_s[TYRE] for c in cs]
+
+
+def _lifts(cs) -> str:
+    """What the cases' TYRE does: leaves the road in how many of them, for how long."""
+    a = _airborne(cs)
+    n = sum(x > 0 for x in a)
+    if n == len(a):
+        return f"the {TYRE_TEXT} tyre leaves the road for {min(a):.3f}-{max(a):.3f} s"
+    if n:
+        return f"the {TYRE_TEXT} tyre leaves the road in {n} of {len(a)} cases, for up to {max(a):.3f} s"
+    return f"the {TYRE_TEXT} tyre stays on the road"
+
+
+def _rollover(cs) -> str:
+    """Whether the cases roll over, and how close they come."""
+    rolled = [c for c in cs if c.figures.rolled_over]
+    if rolled:
+        return (f"{len(rolled)} of {len(cs)} cases roll over (the CG passes over a tip axis, the first at "
+                f"{min(c.figures.rolled_over_at_s for c in rolled):.3f} s)")
+    tip = max(c.figures.max_tip_roll_deg for c in cs)
+    crit = cs[0].figures.tip_over["roll_about_tip_axis_deg"]
+    return f"no rollover: the body rolls at most {tip:.1f} deg about the tip axis, which it would have to pass at " \
+           f"{crit:.1f} deg"
+
+
 def judge(cases) -> list:
-    """The paper's stability claims, judged on the 6-DOF crossings."""
+    """The paper's stability claims, judged on the 6-DOF crossings; every
+    sentence follows from the computed figures."""
     heavy_loads = sorted({c.corner_mass for c in cases})[-2:]  # '3 or 4 occupants': the two heaviest
     ke = [c for c in cases if c.spring == KE and c.corner_mass in heavy_loads and c.omega == PAPER_OMEGAS[0]]
     mid = [c for c in cases if SAFE_RANGE[0] <= c.spring <= SAFE_RANGE[1]]
     claims = []
-
-    def air(cs):
-        a = [c.figures.airborne_s["rear_left"] for c in cs]
-        return min(a), max(a)
-
-    lo, hi = air(ke)
-    tip = max(c.figures.max_tip_roll_deg for c in ke)
-    crit = ke[0].figures.tip_over["roll_about_tip_axis_deg"]
+    lifted_ke = [c for c in ke if c.figures.airborne_s[TYRE] > 0]
+    rolled_ke = [c for c in ke if c.figures.rolled_over]
+    by = ("by a rear tyre leaving the road" if lifted_ke else "") + (" and " if lifted_ke and rolled_ke else "") + \
+         ("by rolling over" if rolled_ke else "")
     claims.append(Claim(
         "unsafe_ke", "Rollover-unstable with 3-4 occupants over the 15.95 rad/s bump with 68,600 N/m on one rear wheel",
-        f"the rear-left tyre leaves the road for {lo:.3f}-{hi:.3f} s; no rollover: the body rolls at most "
-        f"{tip:.1f} deg about the tip axis, which it would have to pass at {crit:.1f} deg",
+        f"{_lifts(ke)}; {_rollover(ke)}",
         "reproduced" if all(c.unsafe for c in ke) else "not reproduced",
         "Unsafe here means a rear tyre leaves the road (no margin left against tipping while it is in the air) or "
-        "the CG passes over a tip axis. By the first the claim holds; the bump alone does not tip the vehicle over."))
+        "the CG passes over a tip axis. " + (f"The claim holds {by}" if all(c.unsafe for c in ke) else
+                                             f"{len(ke) - sum(c.unsafe for c in ke)} of {len(ke)} cases are safe")
+        + ("; the bump alone does not tip the vehicle over." if not rolled_ke else ".")))
     unsafe_mid = [c for c in mid if c.unsafe]
-    lo, hi = air(mid)
     spread = {}
     for c in cases:
-        spread.setdefault((c.omega, c.corner_mass), []).append(c.figures.airborne_s["rear_left"])
-    rel = max((max(a) - min(a)) / max(a) for a in spread.values() if max(a) > 0)
+        spread.setdefault((c.omega, c.corner_mass), []).append(c.figures.airborne_s[TYRE])
+    rels = [(max(a) - min(a)) / max(a) for a in spread.values() if max(a) > 0]
+    mid_springs = ", ".join(sorted({c.label or f"{c.spring:,.0f} N/m" for c in mid}))
+    n_loads, n_speeds = len({c.corner_mass for c in mid}), len({c.omega for c in mid})
+    if unsafe_mid and all(c.unsafe for c in ke):
+        detail = "The springs the paper calls safe are unsafe like the stiff one"
+    elif unsafe_mid:
+        detail = "The springs the paper calls safe are unsafe in some cases"
+    else:
+        detail = "The springs the paper calls safe keep the tyre on the road"
+    if rels:
+        detail += (f": at each speed and load the {len({c.spring for c in cases})} springs change the time in the "
+                   f"air by at most {max(rels):.0%}" + ("; over this bump at these speeds the spring does not decide "
+                                                         "it (see the stability map)." if max(rels) < 0.5 else "."))
+    else:
+        detail += ": no tyre leaves the road in any case."
     claims.append(Claim(
         "safe_mid", "With 48,000-51,000 N/m the vehicle is safe at both excitation frequencies",
-        f"{len(unsafe_mid)} of {len(mid)} cases (kb, kc, kd x five loads x two speeds) lift the rear-left tyre, for "
-        f"{lo:.3f}-{hi:.3f} s",
-        "reproduced" if not unsafe_mid else "not reproduced",
-        "The springs the paper calls safe lift the wheel like the stiff one: at each speed and load the five springs "
-        f"change the time in the air by at most {rel:.0%}; over this bump at these speeds the spring does not "
-        "decide it (see the stability map)."))
+        f"{len(unsafe_mid)} of {len(mid)} cases ({mid_springs} x {n_loads} loads x {n_speeds} speeds) are unsafe: "
+        f"{_lifts(mid)}; {_rollover(mid)}",
+        "reproduced" if not unsafe_mid else "not reproduced", detail))
     by_w = {w: [c for c in cases if c.spring == KE and c.omega == w] for w in PAPER_OMEGAS}
-    air_w = {w: max(c.figures.airborne_s["rear_left"] for c in cs) for w, cs in by_w.items()}
+    air_w = {w: max(_airborne(cs)) for w, cs in by_w.items()}
     roll_w = {w: max(c.figures.peak_roll_deg for c in cs) for w, cs in by_w.items()}
-    worse = air_w[PAPER_OMEGAS[0]] > air_w[PAPER_OMEGAS[1]] and roll_w[PAPER_OMEGAS[0]] > roll_w[PAPER_OMEGAS[1]]
+    slow, fast = PAPER_OMEGAS
+    worse = air_w[slow] > air_w[fast] and roll_w[slow] > roll_w[fast]
+    detail = "Worse: longer in the air and more roll."
+    if air_w[fast] > air_w[slow]:
+        detail += (" A single bump crossed faster throws the wheel higher; the steady-state resonance the paper "
+                   "relies on does not govern one crossing.")
     claims.append(Claim(
         "worse_1595_6dof", "With 68,600 N/m the 15.95 rad/s bump profile is worse than 18.18 rad/s",
-        f"longest time in the air {air_w[PAPER_OMEGAS[0]]:.3f} s at 15.95 rad/s, {air_w[PAPER_OMEGAS[1]]:.3f} s at "
-        f"18.18 rad/s; peak roll {roll_w[PAPER_OMEGAS[0]]:.2f} vs {roll_w[PAPER_OMEGAS[1]]:.2f} deg",
-        "reproduced" if worse else "not reproduced",
-        "Worse: longer in the air and more roll. A single bump crossed faster throws the wheel higher; the "
-        "steady-state resonance the paper relies on does not govern one crossing."))
+        f"longest time in the air {air_w[slow]:.3f} s at {slow} rad/s, {air_w[fast]:.3f} s at {fast} rad/s; peak roll "
+        f"{roll_w[slow]:.2f} vs {roll_w[fast]:.2f} deg",
+        "reproduced" if worse else "not reproduced", detail))
     return claims
 
 
@@ -237,7 +277,7 @@ def sensitivity(v, height, length, springs, labels, loads, occupants, base_claim
             cases = grid_cases(_with(v, name, kind, value), height, length, relevant, labels, loads, occupants)
             judged = {c.id: c.verdict for c in judge(cases)}
             verdicts[end] = judged
-            a = [c.figures.airborne_s["rear_left"] for c in cases]
+            a = _airborne(cases)
             airborne[end] = (min(a), max(a))
             closest[end] = max(c.figures.max_tip_roll_deg / c.figures.tip_over["roll_about_tip_axis_deg"]
                                for c in cases)
@@ -253,21 +293,35 @@ def sensitivity(v, height, length, springs, labels, loads, occupants, base_claim
 
 
 def answer(claims, cases, headline) -> str:
+    """The study's answer to the paper's title question, from the computed cases."""
     by_id = {c.id: c for c in claims}
-    lifted = sum(c.figures.airborne_s["rear_left"] > 0 for c in cases)
+    air = _airborne(cases)
+    lifted = sum(a > 0 for a in air)
     rolled = sum(c.figures.rolled_over for c in cases)
     tip = max(c.figures.max_tip_roll_deg for c in cases)
     crit = cases[0].figures.tip_over["roll_about_tip_axis_deg"]
-    return (f"Does vibration over a bump make the three-wheeler unstable? Over the paper's bump (one rear wheel, "
-            f"{headline[0][1]:.0f} and {headline[1][1]:.0f} km/h) the 6-DOF model says: it loses its margin, it "
-            f"does not tip over. The rear tyre leaves the road in {lifted} of {len(cases)} cases of the paper's "
-            f"springs and loads, for up to {max(c.figures.airborne_s['rear_left'] for c in cases):.2f} s, and while it "
-            "is in the air any lateral acceleration toward that side (a turn, a camber, a gust) would start tipping "
-            f"the vehicle; but the bump alone rolls the body at most {tip:.1f} deg about the tip axis, far from the "
-            f"{crit:.1f} deg at which the CG would pass over it ({rolled} rollovers). And the paper's remedy does not "
-            "follow" + (": the springs it calls safe (48,000-51,000 N/m) lift the wheel like the one it calls unsafe."
-                        if by_id["safe_mid"].verdict == "not reproduced" else
-                        ": it does hold here, the springs it calls safe keep the wheel on the road."))
+    if rolled:
+        verdict = f"it tips over in {rolled} of {len(cases)} cases"
+    elif lifted:
+        verdict = "it loses its margin, it does not tip over"
+    else:
+        verdict = "it keeps its margin and does not tip over"
+    text = (f"Does vibration over a bump make the three-wheeler unstable? Over the paper's bump (one rear wheel, "
+            f"{headline[0][1]:.0f} and {headline[1][1]:.0f} km/h) the 6-DOF model says: {verdict}.")
+    if lifted:
+        text += (f" The {TYRE_TEXT} tyre leaves the road in {lifted} of {len(cases)} cases of the paper's springs and "
+                 f"loads, for up to {max(air):.2f} s, and while it is in the air any lateral acceleration toward that "
+                 "side (a turn, a camber, a gust) would start tipping the vehicle.")
+    if not rolled:
+        text += (f" The bump alone rolls the body at most {tip:.1f} deg about the tip axis, "
+                 f"{'far from' if tip < 0.5 * crit else 'short of'} the {crit:.1f} deg at which the CG would pass "
+                 "over it.")
+    if by_id["safe_mid"].verdict == "not reproduced":
+        text += (" And the paper's remedy does not follow: the springs it calls safe (48,000-51,000 N/m) are unsafe "
+                 + ("like the one it calls unsafe." if by_id["unsafe_ke"].verdict == "reproduced" else "too."))
+    else:
+        text += " The paper's remedy holds here: the springs it calls safe keep the tyre on the road."
+    return text
 
 
 def compute(ps) -> StabilityStudy:
@@ -289,7 +343,7 @@ def compute(ps) -> StabilityStudy:
     claims = judge(cases)
     sens = sensitivity(v, height, length, springs, labels, loads, occupants, claims)
     mapping = [(m, occupants.get(m, ""), body_mass(m, v)) for m in loads]
-    notes = [f"roll positive when the left side rises; the bump is under the rear-left wheel; integrated to rtol "
+    notes = [f"roll positive when the left side rises; the bump is under the {TYRE_TEXT} wheel; integrated to rtol "
              f"{crossing_mod.DEFAULT_RTOL:g} with located contact changes"]
     return StabilityStudy(where, v, sources, (height, length), headline, smap, map_labels, cases, claims, sens,
                           answer(claims, cases, headline), mapping, notes)

@@ -131,9 +131,9 @@ def crossing_study(ps, sw, worst_only: bool = False) -> Crossings | None:
                          "peak_to_peak_liftoff": lift.body[s].max() - lift.body[s].min(),
                          "airborne_s": lift.airborne_time[s]})
         if headline is None or abs(w - 15.95) < abs(headline["omega"] - 15.95):
-            last = len(sets) - 1  # stiffest spring, heaviest load: the paper's worst case
-            headline = {"omega": w, "linear": lin.pick(last), "liftoff": lift.pick(last), "k1": sets[last][0],
-                        "m1": sets[last][1], "m2": max(corner["m2"])}
+            worst = sets.index((max(corner["k1"]), max(corner["m1"])))  # the paper's worst case, picked by value
+            headline = {"omega": w, "linear": lin.pick(worst), "liftoff": lift.pick(worst), "k1": sets[worst][0],
+                        "m1": sets[worst][1], "m2": max(corner["m2"])}
     return Crossings(rows, headline, bump.kmh_from_omega(headline["omega"], L))
 
 

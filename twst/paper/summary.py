@@ -19,7 +19,9 @@ def lines(study, crossing: bool = True) -> list:
     out = [verdict_counts()]
     for c in study.claims:
         out.append(f"{c.verdict:>15}: {c.claim} -- {c.computed}")
-    out.append(f"limits: {claims_mod.liftoff_summary(study.sweep)}: the linear analysis does not hold over this bump")
+    holds = ("the linear analysis does not hold over this bump" if study.sweep.liftoff else
+             "the linear analysis holds over this bump")
+    out.append(f"limits: {claims_mod.liftoff_summary(study.sweep)}: {holds}")
     if crossing and study.crossings:
         h = study.crossings.headline
         lift = h["liftoff"]

@@ -1,11 +1,6 @@
-"""Pictures of mode shapes (draws only; the modes come from twst.core.modes).
-
-The geometry is read off the compiled model rather than typed here: each
-strut's deflection output is (strut top) - (wheel), so the strut top's
-vertical displacement is that output's row of the ``ss`` output matrix plus
-the wheel coordinate; its coefficients on the pitch and roll coordinates
-(the coordinates' roles in the model data) are the strut's
-longitudinal and lateral position.  A side view (from the left) and, for a
+"""Pictures of mode shapes (draws only; the modes come from twst.core.modes,
+and the strut geometry each picture is drawn on from
+``twst.core.modes.strut_geometry``).  A side view (from the left) and, for a
 model that rolls, a rear view show the body and wheels at rest (grey) and
 displaced by the undamped shape (exaggerated; the road does not move).
 """
@@ -20,21 +15,6 @@ from .figure import plt, save
 WHEEL_R = 0.25  # m, drawn
 BODY_H = 0.85  # m, drawn height of the strut tops at rest
 AMPLITUDE = 0.18  # m, the largest drawn displacement
-
-
-def geometry(model, p) -> list:
-    """Per strut: (name, x, y, top coefficients on q (NQ,), wheel coordinate index)."""
-    info = model.info
-    C = model.ss(p)[2][:, : model.nq]
-    pitch, roll = model.find_coordinate("pitch"), model.find_coordinate("roll")
-    out = []
-    for s in info["struts"]:
-        top = C[model.output_index("deflection", s["name"])].copy()
-        wq = model.find_coordinate("wheel_hop", s["wheel"])
-        top[wq] += 1.0
-        out.append((s["name"], float(top[pitch]) if pitch is not None else 0.0,
-                    float(top[roll]) if roll is not None else 0.0, top, wq))
-    return out
 
 
 def _view(ax, struts, phi, scale, along: str):
@@ -69,10 +49,10 @@ def _view(ax, struts, phi, scale, along: str):
     ax.set_ylabel("height [m] (drawn)")
 
 
-def mode_picture(model, p, modes, index, k: int, path: Path) -> Path:
-    """Mode k of the parameter set p, at ``index`` (a tuple) in the stack of
-    ``modes`` (() for modes of one set), drawn into path."""
-    struts = geometry(model, p)
+def mode_picture(model, struts, modes, index, k: int, path: Path) -> Path:
+    """Mode k of a parameter set, at ``index`` (a tuple) in the stack of
+    ``modes`` (() for modes of one set), drawn into path on that set's
+    ``struts`` (``twst.core.modes.strut_geometry``)."""
     roll = model.find_coordinate("roll")
     at = tuple(index) + (k,)
     phi = np.asarray(modes.shapes[at], dtype=float)
@@ -92,8 +72,8 @@ def mode_picture(model, p, modes, index, k: int, path: Path) -> Path:
     return save(fig, path, dpi=100)
 
 
-def mode_pictures(model, p, modes, index, out_dir: Path, prefix: str = "") -> list:
-    """Every mode of the parameter set p at ``index`` in the stack of modes,
-    one PNG each: {prefix}{model}_mode1.png, ..."""
-    return [mode_picture(model, p, modes, index, k, Path(out_dir) / f"{prefix}{model.name}_mode{k + 1}.png")
+def mode_pictures(model, struts, modes, index, out_dir: Path, prefix: str = "") -> list:
+    """Every mode of the parameter set at ``index`` in the stack of modes,
+    drawn on its ``struts``, one PNG each: {prefix}{model}_mode1.png, ..."""
+    return [mode_picture(model, struts, modes, index, k, Path(out_dir) / f"{prefix}{model.name}_mode{k + 1}.png")
             for k in range(model.nq)]

@@ -85,13 +85,17 @@ def tyre_force_ratio(sw, omega: float, m2: float):
 
 
 def bode(omega, curves, title: str, x_label="frequency w [rad/s]"):
-    """curves: list of (label, complex response array, unit); both panels have a legend."""
+    """curves: list of (label, magnitude, lag [deg], unit), the lag in the
+    convention of the CSV (``*_lag_deg``: behind the road, in (-180, 180]);
+    both panels have a legend.  The lag curve is broken where it wraps."""
     fig, (a1, a2) = plt.subplots(2, 1, figsize=(8, 6.5), sharex=True)
-    for label, h, unit in curves:
-        a1.semilogy(omega, np.abs(h), label=f"{label} [{unit}/m]")
-        a2.plot(omega, -np.degrees(np.unwrap(np.angle(h))), label=label)
+    for label, mag, lag, unit in curves:
+        a1.semilogy(omega, mag, label=f"{label} [{unit}/m]")
+        lag = np.array(lag, dtype=float)
+        lag[1:][np.abs(np.diff(lag)) > 180] = np.nan  # no vertical line across a wrap at +-180
+        a2.plot(omega, lag, label=label)
     a1.set_ylabel("|response| per m of road")
-    a2.set_ylabel("phase lag behind road [deg]")
+    a2.set_ylabel("phase lag behind road [deg], (-180, 180]")
     a2.set_xlabel(x_label)
     a1.set_title(title, fontsize=10)
     return styled(fig, (a1, a2))

@@ -43,7 +43,8 @@ def _table(header, rows, classes=None) -> str:
     return "\n".join(out) + "</table>"
 
 
-def _head(study) -> list:
+def _head(studies) -> list:
+    study = studies["paper"]
     rec = description.verification()
     ps, sw = study.params, study.sweep
     return [f"<!doctype html><html><head><meta charset='utf-8'><title>twst report: {_e(ps.title)}</title>"
@@ -52,10 +53,14 @@ def _head(study) -> list:
             f"<p>Parameters: <b>{_e(ps.title)}</b> ({_e(ps.path)}). Every number below comes from the compiled "
             f"generated code (twst {_e(description.version())}, source hash <code>{_e(rec['source_hash'])}</code>).</p>",
             "<h2>Summary</h2><ul>" + "".join(f"<li>{_e(x)}</li>" for x in summary.lines(study)) + "</ul>",
-            f"<p class='warn'><b>Limit of the linear model.</b> Over this bump {_e(claims_mod.liftoff_summary(sw))}. "
-            "Past that point the wheel is airborne: the linear equations, which assume the tyre always pushes, "
-            "no longer describe the vehicle, and the paper's amplitude-based conclusions are outside the model's "
-            "validity. A model with tyre lift-off (a unilateral tyre spring) is needed to judge rollover.</p>"]
+            (f"<p class='warn'><b>Limit of the linear model.</b> Over this bump {_e(claims_mod.liftoff_summary(sw))}. "
+             "Past that point the wheel is airborne: the linear equations, which assume the tyre always pushes, "
+             "no longer describe the vehicle, and the paper's amplitude-based conclusions there are outside the "
+             "model's validity." if sw.liftoff else
+             f"<p><b>Limit of the linear model.</b> Over this bump {_e(claims_mod.liftoff_summary(sw))}: the tyre "
+             "stays on the road, so the linear equations, which assume it always pushes, hold.")
+            + (" The stability section below judges rollover with the nonlinear 6-DOF vehicle, whose tyres can leave "
+               "the road." if studies.get("stability") is not None else "") + "</p>"]
 
 
 def _claims(out: Path, studies) -> list:
@@ -109,8 +114,10 @@ def _crossings(out: Path, studies) -> list:
     return ["<h2>Beyond the paper: one bump, crossed in time</h2>",
             "<p>A speed bump is a single event, not the endless sine the steady state assumes. Here the corner "
             "rolls onto the bump at constant speed and off again (eq. (10) with its time variable), integrated in "
-            "time from the compiled state space, once with the linear tyre and once with a tyre that can push "
-            "but not pull (total force clipped at zero). Heaviest wheel.</p>",
+            "time by the generated nonlinear corner (<code>twst2nl</code>: gravity, the static preloads) and the "
+            "generated Dormand-Prince integrator, once with the linear tyre, which stays on the road and may pull "
+            "the wheel down, and once with a tyre that can push but never pull, whose every lift-off and touch-down "
+            "the integrator locates; the time off the road is summed from those located events. Heaviest wheel.</p>",
             "<img src='crossing.png' alt='bump crossing'>",
             _table(["omega [rad/s] (speed)", "spring [N/m]", "m1 [kg]", "peak body rise, linear [m]",
                     "peak body rise, lift-off [m]", "body peak to peak, lift-off [m]", "tyre off the road [s]"],
@@ -155,8 +162,8 @@ def _modes(out: Path, studies) -> list:
             rows.append([spring, load, f"{b['f_undamped_hz']:.2f}", f"{b['f_n_hz']:.2f}", f"{b['f_damped_hz']:.2f}",
                          f"{b['damping_ratio']:.3f}", speed, f"{w['f_undamped_hz']:.1f}", f"{w['f_n_hz']:.1f}",
                          f"{w['damping_ratio']:.3f}" + (" (overdamped)" if m.overdamped[j, k, 1] else "")])
-    j, k = len(st.spring_labels) - 1, len(st.load_labels) - 1
-    corner_pics = draw.mode_pictures(MODELS["twst2"], st.corner_sets[j, k], m, (j, k), out, prefix="corner_")
+    j, k = st.pictured
+    corner_pics = draw.mode_pictures(MODELS["twst2"], st.corner_struts, m, (j, k), out, prefix="corner_")
     parts = ["<h2>Modes</h2>",
              "<p>From the compiled matrices: undamped natural frequencies from M<sup>-1</sup>K; from the eigenvalues "
              "&lambda; of the damped state matrix the natural frequency f<sub>n</sub> = |&lambda;|/2&pi;, the damped "
@@ -174,7 +181,7 @@ def _modes(out: Path, studies) -> list:
         vrows = [[i + 1, d["name"], f"{d['f_undamped_hz']:.2f}", f"{d['f_n_hz']:.2f}", f"{d['f_damped_hz']:.2f}",
                   f"{d['damping_ratio']:.3f}" + (" (overdamped)" if v.overdamped[i] else ""),
                   _shape_text(d["shape"], v.energy[i])] for i, d in enumerate(v.mode_dicts())]
-        pics = draw.mode_pictures(MODELS["twst6"], st.vehicle_params, v, (), out)
+        pics = draw.mode_pictures(MODELS["twst6"], st.vehicle_struts, v, (), out)
         parts += [f"<h3>The 6-DOF vehicle: {_e(st.vehicle_source)}</h3>",
                   _table(["#", "mode", "f undamped [Hz]", "f_n [Hz]", "f_d [Hz]", "zeta",
                           "shape (dominant coordinate +1; components with at least 1% of the kinetic energy)"], vrows),
@@ -186,7 +193,6 @@ def _rough_roads(out: Path, studies) -> list:
     st = studies.get("ride")
     if st is None:
         return []
-    from ..road import iso8608
     from . import ride as draw
     c = st.results["C"]
     speeds = st.speeds_kmh
@@ -217,12 +223,9 @@ def _rough_roads(out: Path, studies) -> list:
     marks = [(v, f"{v:.1f} km/h" + (f" = {w:g} rad/s over the bump" if w is not None else ""))
              for v, w in zip(speeds, st.omegas)]
     figs = []
-    cases = sorted({(len(st.spring_labels) - 1, len(st.load_labels) - 1), (min(1, len(st.spring_labels) - 1),
-                                                                          len(st.load_labels) - 1)})
-    for j, k in cases:
-        roads = {f"class {x}": iso8608.road_class(x) for x in "ABCDE"}
-        a_w = {n: st.curves.on_road(r).a_w[j, k] for n, r in roads.items()}
-        ratio = {n: st.curves.on_road(r).tyre_load_ratio[j, k, :, 0] for n, r in roads.items()}
+    for j, k in st.curve_cases:
+        a_w = {n: r.a_w[j, k] for n, r in st.curve_roads.items()}
+        ratio = {n: r.tyre_load_ratio[j, k, :, 0] for n, r in st.curve_roads.items()}
         name = f"ride_speed_{j}_{k}.png"
         draw.speed_figure(st.curves.speeds_kmh, a_w, ratio, "class C", f"rear corner, {st.spring_labels[j]}, "
                           f"{st.load_labels[k]}: ride against speed per ISO 8608 class, ISO 2631-1 comfort bands",
@@ -433,7 +436,7 @@ SECTIONS = (_claims, _figures, _limits, _crossings, _stability, _modes, _rough_r
 
 def write(out: Path, studies: dict) -> Path:
     """Render the page and its figures into the (staging) folder out."""
-    parts = _head(studies["paper"])
+    parts = _head(studies)
     for section in SECTIONS:
         parts += section(out, studies)
     parts.append("</body></html>")
