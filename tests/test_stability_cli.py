@@ -3,31 +3,25 @@ paths, and the report's stability section."""
 import csv
 import json
 import math
-import subprocess
-import sys
 
 import numpy as np
 import pytest
 
 import twst
+from helpers import run_twst
 from twst.core import description
 
 RICK = dict(m1=440, m2=10.3, Ixx=145, Iyy=330, k1=26000, k2=48000, k3=250490, c1=1200, c2=2207.5, L1=1.33, L2=0.67,
             b=0.575, h=0.55)
 
 
-def run(*args, cwd):
-    return subprocess.run([sys.executable, "-m", "twst", *args], cwd=cwd, capture_output=True, text=True,
-                          timeout=300)
-
-
-def vehicle_file(tmp_path, name="v.toml", drop=(), bump=True, **changes):
+def vehicle_file(tmp_path, name="v.toml", drop=(), bump=True, bump_height=0.12, **changes):
     vals = {**RICK, **changes}
     # a string is written as TOML as it is (a list: "[1, 2]")
     lines = ["title = 't'", "[vehicle]"] + [f"{k} = {v if isinstance(v, str) else repr(v)}" for k, v in vals.items()
                                             if k not in drop]
     if bump:
-        lines += ["[bump]", "height = 0.12", "length = 4.8"]
+        lines += ["[bump]", f"height = {bump_height!r}", "length = 4.8"]
     f = tmp_path / name
     f.write_text("\n".join(lines) + "\n")
     return f
@@ -36,8 +30,8 @@ def vehicle_file(tmp_path, name="v.toml", drop=(), bump=True, **changes):
 @pytest.fixture(scope="module")
 def crossing_run(tmp_path_factory):
     d = tmp_path_factory.mktemp("crossing")
-    r = run("crossing", "--params", "rickshaw", "--road", "rear_left", "--speed-kmh", "30", "--json", cwd=d)
-    r2 = run("crossing", "--params", "rickshaw", "--road", "rear_left", "--speed-kmh", "30", "--csv", "c.csv",
+    r = run_twst("crossing", "--params", "rickshaw", "--road", "rear_left", "--speed-kmh", "30", "--json", cwd=d)
+    r2 = run_twst("crossing", "--params", "rickshaw", "--road", "rear_left", "--speed-kmh", "30", "--csv", "c.csv",
              "--plot", "c.png", cwd=d)
     return d, r, r2
 
@@ -94,7 +88,7 @@ def test_crossing_csv_columns_and_values(crossing_run):
 
 def test_stability_expands_lists_and_writes_csv_json_plot(tmp_path):
     f = vehicle_file(tmp_path, k2="[48000, 68600]")
-    r = run("stability", "--params", str(f), "--road", "rear_right", "--speed-kmh", "20:40:3", "--csv", "s.csv",
+    r = run_twst("stability", "--params", str(f), "--road", "rear_right", "--speed-kmh", "20:40:3", "--csv", "s.csv",
             "--plot", "map", cwd=tmp_path)
     assert r.returncode == 0, r.stderr
     with open(tmp_path / "s.csv", newline="") as fh:
@@ -102,11 +96,11 @@ def test_stability_expands_lists_and_writes_csv_json_plot(tmp_path):
     assert [(int(x["set"]), float(x["k2_N_m"]), float(x["speed_km_h"])) for x in rows] == [
         (0, 48000, 20), (0, 48000, 30), (0, 48000, 40), (1, 68600, 20), (1, 68600, 30), (1, 68600, 40)]
     assert (tmp_path / "map" / "stability_map.png").read_bytes()[:4] == b"\x89PNG"
-    r = run("stability", "--params", str(f), "--road", "rear_right", "--speed-kmh", "30", "--json", cwd=tmp_path)
+    r = run_twst("stability", "--params", str(f), "--road", "rear_right", "--speed-kmh", "30", "--json", cwd=tmp_path)
     out = json.loads(r.stdout)
     assert len(out) == 2 and out[1]["parameters"]["k2"] == 68600 and out[1]["speed_kmh"] == 30
     # the same figures as twst crossing for the same case
-    r = run("crossing", "--params", str(vehicle_file(tmp_path, "one.toml", k2=68600)), "--road", "rear_right",
+    r = run_twst("crossing", "--params", str(vehicle_file(tmp_path, "one.toml", k2=68600)), "--road", "rear_right",
             "--speed-kmh", "30", "--json", cwd=tmp_path)
     one = json.loads(r.stdout)
     assert one["peak_roll_deg"] == out[1]["peak_roll_deg"]
@@ -130,7 +124,7 @@ def test_bad_input_is_one_line_exit_2_and_nothing_written(tmp_path, args, setup,
     if setup is not None:
         vehicle_file(tmp_path, **setup)
     before = {p.name for p in tmp_path.iterdir()}
-    r = run(*args, cwd=tmp_path)
+    r = run_twst(*args, cwd=tmp_path)
     assert r.returncode == 2, r.stdout + r.stderr
     assert message in r.stderr and "Traceback" not in r.stderr, r.stderr
     assert len(r.stderr.strip().splitlines()) == 1
@@ -139,13 +133,13 @@ def test_bad_input_is_one_line_exit_2_and_nothing_written(tmp_path, args, setup,
 
 def test_a_file_with_several_sets_is_refused_by_crossing(tmp_path):
     f = vehicle_file(tmp_path, h="[0.5, 0.6]")
-    r = run("crossing", "--params", str(f), "--speed-kmh", "30", cwd=tmp_path)
+    r = run_twst("crossing", "--params", str(f), "--speed-kmh", "30", cwd=tmp_path)
     assert r.returncode == 2 and "2 parameter sets (h have several values); twst crossing needs one" in r.stderr
 
 
 def test_twst6_commands_do_not_need_h(tmp_path):
     f = vehicle_file(tmp_path, drop=("h",))
-    r = run("frf", "--params", str(f), "--model", "twst6", "--omega", "1:10:3", "--csv", "-", cwd=tmp_path)
+    r = run_twst("frf", "--params", str(f), "--model", "twst6", "--omega", "1:10:3", "--csv", "-", cwd=tmp_path)
     assert r.returncode == 0, r.stderr
 
 
@@ -172,6 +166,73 @@ def test_study_maps_table_1_loads_by_the_inverse_renaming(study):
                                                                  for w in (15.95, 18.18)]
 
 
+def _newton_euler_case(study, spring, corner_mass, omega):
+    """One claim case recomputed here: the body mass from Table 1's corner mass by the inverse of
+    m1_corner = m1 L1 / (2 (L1 + L2)), the inertias scaled with it, the bump under the rear-left wheel, and the
+    independent Newton-Euler integration (tests/reference_vehicle.py) with the CG's distance from either tip axis
+    as a terminal event.  Returns (rear-left time in the air [s], peak |roll| [deg], rolled over)."""
+    from reference_vehicle import bump_road, cg_inside_axis, simulate
+    from twst.road.wheels import bump_under
+    v = dict(study.vehicle)
+    m1 = 2 * (v["L1"] + v["L2"]) * corner_mass / v["L1"]
+    scale = m1 / v["m1"]
+    v.update(m1=m1, k2=spring, Ixx=v["Ixx"] * scale, Iyy=v["Iyy"] * scale)
+    p = np.array([v[n] for n in twst.TWST6NL.parameter_names])
+    speed = omega * study.bump[1] / (2 * math.pi)
+    road = bump_under(twst.TWST6NL, p, "rear_left", *study.bump, speed)
+    fn, breaks = bump_road(*study.bump, speed, road.start, road.under)
+    t_end = road.last_leaves + 2.0
+
+    def inside(s):
+        return min(cg_inside_axis(p, s, ("front", "rear_right")), cg_inside_axis(p, s, ("front", "rear_left")))
+
+    events, x = simulate(p, fn, breaks, t_end, np.arange(0.0, t_end, 1e-3), rtol=1e-9, atol=1e-11, stop=inside)
+    rolled = bool(events) and events[-1][1] == "stop"
+    end = events[-1][0] if rolled else t_end
+    air, left = 0.0, None
+    for t, i, d in events:
+        if i != 1:  # the rear-left tyre
+            continue
+        if d < 0:
+            left = t
+        else:
+            air, left = air + t - left, None
+    air += (end - left) if left is not None else 0.0
+    return air, float(np.degrees(np.max(np.abs(x[:, 1])))), rolled
+
+
+def test_the_6dof_claims_follow_from_an_independent_newton_euler_computation(study):
+    """The cases that decide each of the paper's stability claims, recomputed with the independent
+    Newton-Euler reference: their figures agree with the study's, and each verdict follows from the
+    recomputed figures by the claim's own rule (unsafe: the rear-left tyre leaves the road or the vehicle
+    rolls over)."""
+    claims = {c.id: c for c in study.claims}
+    loads = sorted({c.corner_mass for c in study.cases})
+    ke = {(c.corner_mass, c.omega): c for c in study.cases if c.spring == 68600}
+    ref = {key: _newton_euler_case(study, 68600, *key) for key in ke}
+    for key, (air, roll, rolled) in ref.items():
+        f = ke[key].figures
+        assert math.isclose(f.airborne_s["rear_left"], air, rel_tol=1e-4, abs_tol=1e-9), key
+        assert math.isclose(f.peak_roll_deg, roll, rel_tol=1e-3) and f.rolled_over == rolled, key
+    # stiff spring, 3-4 occupants, 15.95 rad/s: unsafe in every case?
+    unsafe = [ref[(m, 15.95)][0] > 0 or ref[(m, 15.95)][2] for m in loads[-2:]]
+    assert claims["unsafe_ke"].verdict == ("reproduced" if all(unsafe) else "not reproduced")
+    # the stiff spring is worse at 15.95 than at 18.18 rad/s: longer in the air and more roll
+    air_w = {w: max(ref[(m, w)][0] for m in loads) for w in (15.95, 18.18)}
+    roll_w = {w: max(ref[(m, w)][1] for m in loads) for w in (15.95, 18.18)}
+    worse = air_w[15.95] > air_w[18.18] and roll_w[15.95] > roll_w[18.18]
+    assert claims["worse_1595_6dof"].verdict == ("reproduced" if worse else "not reproduced")
+    # the 'safe' springs: one unsafe case refutes the claim; the study's longest flight among them, recomputed
+    mid = [c for c in study.cases if 48000 <= c.spring <= 51000]
+    longest = max(mid, key=lambda c: c.figures.airborne_s["rear_left"])
+    air, _, rolled = _newton_euler_case(study, longest.spring, longest.corner_mass, longest.omega)
+    assert math.isclose(longest.figures.airborne_s["rear_left"], air, rel_tol=1e-4, abs_tol=1e-9)
+    if air > 0 or rolled:
+        assert claims["safe_mid"].verdict == "not reproduced"
+    else:  # the longest flight is none: no case of these springs leaves the road
+        assert claims["safe_mid"].verdict == "reproduced" and all(not c.unsafe for c in mid)
+
+
 def test_report_section_shows_the_study(study, tmp_path):
     from twst.render import report
     parts = report._stability(tmp_path, {"stability": study})
@@ -181,11 +242,38 @@ def test_report_section_shows_the_study(study, tmp_path):
     for w, v, _, f in study.headline:
         assert f"{w} rad/s ({v:.1f} km/h)" in page and f"{f.peak_roll_deg:.2f}" in page
         assert f"rear_left {f.airborne_s['rear_left']:.3f}" in page
-    for c in study.claims:
-        assert c.verdict in ("reproduced", "not reproduced") and c.computed in page.replace("&#x27;", "'")
+    for c in study.claims:  # the verdicts themselves: test_the_6dof_claims_follow_from_an_independent_...
+        assert c.computed in page.replace("&#x27;", "'") and c.verdict in page
     from twst.paper.stability import ESTIMATES
     assert [s.name for s in study.sensitivity] == [e[0] for e in ESTIMATES]
     for s in study.sensitivity:
         assert s.what in page
     assert "Does vibration over a bump make the three-wheeler unstable?" in page
     assert report._stability(tmp_path, {}) == []
+
+
+def test_a_vehicle_that_rolls_over_ends_its_crossing_there(tmp_path):
+    """h = 3 m on a 0.6 m track over a 0.5 m bump: the CG passes over the tip axis within 0.1 s.  Past that the
+    model would turn the body through the ground (a roll of 191 deg); the crossing ends at the rollover, says so,
+    and its figures are those up to then."""
+    f = vehicle_file(tmp_path, b=0.3, h=3.0, bump_height=0.5)
+    r = run_twst("crossing", "--params", str(f), "--speed-kmh", "60", "--json", cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    d = json.loads(r.stdout)
+    assert d["rolled_over"] is True and d["rolled_over_axis"] == "rear_left"
+    assert 0 < d["rolled_over_at_s"] == d["simulated_s"] < 0.2
+    assert d["max_tip_roll_deg"] == pytest.approx(d["tip_over"]["roll_about_tip_axis_deg"], rel=1e-12)
+    assert d["peak_roll_deg"] < d["tip_over"]["roll_about_tip_axis_deg"]  # the body roll, before the CG is over
+    r = run_twst("crossing", "--params", str(f), "--speed-kmh", "60", "--csv", "c.csv", cwd=tmp_path)
+    assert r.returncode == 0 and f"rolled over: YES at t = {d['rolled_over_at_s']:.4f} s" in r.stdout, r.stdout
+    t = [float(row["t_s"]) for row in csv.DictReader((tmp_path / "c.csv").open())]
+    assert t[-1] <= d["rolled_over_at_s"] < t[-1] + 1e-3
+    r = run_twst("stability", "--params", str(f), "--speed-kmh", "60", "--csv", "s.csv", cwd=tmp_path)
+    rows = list(csv.DictReader((tmp_path / "s.csv").open()))
+    assert r.returncode == 0 and rows[0]["rolled_over"] == "1", r.stderr
+    assert float(rows[0]["rolled_over_at_s"]) == pytest.approx(d["rolled_over_at_s"], rel=1e-9)
+    assert float(rows[0]["simulated_s"]) == pytest.approx(d["rolled_over_at_s"], rel=1e-9)
+    # the rickshaw does not roll over: the time is empty, the figures cover the whole crossing
+    r = run_twst("stability", "--params", "rickshaw", "--speed-kmh", "30", "--csv", "r.csv", cwd=tmp_path)
+    row = next(csv.DictReader((tmp_path / "r.csv").open()))
+    assert row["rolled_over"] == "0" and row["rolled_over_at_s"] == "" and float(row["simulated_s"]) > 2

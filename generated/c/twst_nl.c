@@ -1,6 +1,6 @@
 /*
  * generated — do not edit.  Written by `make derive` (python -m derive generate)
- * from template c/twst_nl.c.jinja; source hash abcdb3424de6eed8
+ * from template c/twst_nl.c.jinja; source hash 08b1fec6ceec0a89
  * (SHA-256 of derive/ and the pinned generator versions).
  * Operation counts per kernel, before CSE (every temporary expanded) -> after CSE (as emitted):
  *   twst6nl_rhs               713 ->    315
@@ -10,6 +10,7 @@
  *   twst6nl_static             46 ->     20
  *   twst6nl_geometry            6 ->      6
  *   twst6nl_tip_over          124 ->     42
+ *   twst6nl_tip_margin          385 ->     72
  *   twst2nl_rhs                42 ->     25
  *   twst2nl_rhs_jac            23 ->     13
  *   twst2nl_compression            7 ->      7
@@ -19,24 +20,44 @@
  */
 /* The time domain of twst: the nonlinear models (exact rotation, gravity, tyres that leave the road),
  * roads, and one generic Dormand-Prince 5(4) integrator with dense output and contact events.
- * Declared in twst.h; link with twst.c (twst_strerror) and -lm. */
+ * Declared in twst.h; compiles alone (it needs nothing of twst.c): link with -lm. */
 #include "twst.h"
 
 #include <math.h>
 
-/* 1 if every x[i] is finite. */
+/* 1 if every x[i] is finite.  x - x is 0 for a finite x and NaN for NaN or
+ * inf; four independent sums and no early exit let the compiler vectorize. */
 static int twst_nl_finite(size_t n, const double *x)
 {
+    double a0 = 0.0, a1 = 0.0, a2 = 0.0, a3 = 0.0;
+    const size_t whole = n - n % 4u;
     size_t i;
-    for (i = 0; i < n; ++i)
-        if (!isfinite(x[i])) return 0;
-    return 1;
+    for (i = 0; i < whole; i += 4) {
+        a0 += x[i] - x[i];
+        a1 += x[i + 1] - x[i + 1];
+        a2 += x[i + 2] - x[i + 2];
+        a3 += x[i + 3] - x[i + 3];
+    }
+    for (i = whole; i < n; ++i) a0 += x[i] - x[i];
+    return (a0 + a1) + (a2 + a3) == 0.0;
 }
 
 static void twst_nl_copy(size_t n, const double *from, double *to)
 {
     size_t i;
     for (i = 0; i < n; ++i) to[i] = from[i];
+}
+
+/* The rules of one parameter value, in this order (the first that fails decides the code): finite;
+ * a mass, inertia, stiffness or length (positive = 1) > 0, a damping coefficient (positive = 0) >= 0;
+ * within [lower, upper], the physical range of the model data. */
+static int twst_nl_check_value(double v, int positive, double lower, double upper)
+{
+    if (!isfinite(v)) return TWST_ERR_NONFINITE;
+    if (positive && !(v > 0.0)) return TWST_ERR_NONPOSITIVE;
+    if (!positive && v < 0.0) return TWST_ERR_NEGATIVE;
+    if (v < lower || v > upper) return TWST_ERR_RANGE;
+    return TWST_OK;
 }
 
 /* ==================================================================== roads */
@@ -111,12 +132,14 @@ int twst_bump_heights(const twst_bump *b, size_t n, const double *t, double *y)
  * step factor 0.9 err^(-1/5) with PI stabilization (beta = 0.04), between 0.2 and 10.
  *
  * Events: the contact flags s->mode[i] are held during a step, so the right-hand side is smooth in
- * it.  After each accepted step every event function (a tyre's compression) is sampled on the dense
- * output at TWST_ODE_SAMPLES points; the first sample at which a flag disagrees with the sign of its
- * function (on the road, compression < 0; in the air, > 0) brackets a contact change, which is
- * located by the Illinois method on the dense output.  The step then ends at that time: the state is
- * the dense output there, the flag flips, and the next step restarts from it.  So no contact change
- * is stepped over, unless a tyre leaves and meets the road again within one sampling interval.
+ * it.  After each accepted step every event function (a tyre's compression; then, for a model with
+ * tip axes, each tip margin) is sampled on the dense output at TWST_ODE_SAMPLES points; the first
+ * sample at which a flag disagrees with the sign of its function (on the road, compression < 0; in
+ * the air, > 0; a watched tip margin < 0) brackets an event, which is located by the Illinois method
+ * on the dense output.  The step then ends at that time: the state is the dense output there, and
+ * either the contact flag flips and the next step restarts from it, or (a tip margin: the vehicle
+ * rolled over) the solver stops there for good (s->stopped).  So no event is stepped over, unless a
+ * function changes sign and back within one sampling interval.
  */
 #define TWST_ODE_SAMPLES 4
 #define TWST_ODE_SAFE 0.9
@@ -133,6 +156,7 @@ twst_ode_options twst_ode_default_options(void)
     o.h_max = 0.0;
     o.max_steps = 1000000L;
     o.bilateral = 0;
+    o.terminal = 1;
     return o;
 }
 
@@ -140,17 +164,9 @@ static int twst_ode_check_options(const twst_ode_options *o)
 {
     if (!isfinite(o->rtol) || !isfinite(o->atol) || !isfinite(o->h_max)) return TWST_ERR_NONFINITE;
     if (!(o->rtol >= 1e-13 && o->rtol <= 0.1) || !(o->atol > 0.0) || o->h_max < 0.0 || o->max_steps <= 0 ||
-        (o->bilateral != 0 && o->bilateral != 1))
+        (o->bilateral != 0 && o->bilateral != 1) || (o->terminal != 0 && o->terminal != 1))
         return TWST_ERR_OPTIONS;
     return TWST_OK;
-}
-
-static int twst_ode_all_finite(size_t n, const double *x)
-{
-    size_t i;
-    for (i = 0; i < n; ++i)
-        if (!isfinite(x[i])) return 0;
-    return 1;
 }
 
 static int twst_ode_f(twst_ode *s, double t, const double *x, double *xdot)
@@ -205,11 +221,12 @@ static int twst_ode_start(twst_ode *s)
     size_t i;
     int rc;
     if ((rc = s->events(s, s->t, s->x, s->g)) != TWST_OK) return rc;
-    for (i = 0; i < s->ne; ++i) {
-        s->mode[i] = (s->opt.bilateral || s->g[i] > 0.0) ? 1.0 : 0.0;
+    for (i = 0; i < s->ne; ++i) {  /* a tip margin not positive at the start (rolled over already): not watched */
+        s->mode[i] = ((i < s->nc && s->opt.bilateral) || s->g[i] > 0.0) ? 1.0 : 0.0;
         s->fired[i] = 0;
     }
     s->event = 0;
+    s->stopped = 0;
     s->n_steps = s->n_rejected = s->n_rhs = s->n_events = 0;
     s->facold = 1e-4;
     s->t_old = s->t;
@@ -249,9 +266,16 @@ int twst_ode_dense(const twst_ode *s, double t, double *x)
     return TWST_OK;
 }
 
-/* Is event function i, with value v, inconsistent with its contact flag? */
+/* Is event function i watched?  A contact unless the tyres are bilateral; a tip margin while its flag is 1. */
+static int twst_ode_watched(const twst_ode *s, size_t i)
+{
+    return i < s->nc ? !s->opt.bilateral : s->mode[i] > 0.5;
+}
+
+/* Is event function i, with value v, watched and inconsistent with its flag? */
 static int twst_ode_wrong(const twst_ode *s, size_t i, double v)
 {
+    if (!twst_ode_watched(s, i)) return 0;
     return s->mode[i] > 0.5 ? v < 0.0 : v > 0.0;
 }
 
@@ -293,10 +317,13 @@ static int twst_ode_locate(twst_ode *s, size_t i, double a, double ga, double b,
 static int twst_ode_find_event(twst_ode *s, double t_new, const double *g_new, double *t_event, double *x,
                                double *g)
 {
-    double g_lo[3], g_hi[3];
+    double g_lo[5], g_hi[5];
     double t_lo = s->t_old, t_hi = t_new, best = t_new;
     int j, rc;
     size_t i;
+    *t_event = t_new;
+    for (i = 0; i < s->ne && !twst_ode_watched(s, i); ++i) continue;
+    if (i == s->ne) return TWST_OK;  /* nothing watched (bilateral tyres and no tip margins) */
     for (i = 0; i < s->ne; ++i) g_lo[i] = s->g[i];
     for (j = 1; j <= TWST_ODE_SAMPLES; ++j) {
         int any = 0;
@@ -312,7 +339,6 @@ static int twst_ode_find_event(twst_ode *s, double t_new, const double *g_new, d
         for (i = 0; i < s->ne; ++i) g_lo[i] = g_hi[i];
         t_lo = t_hi;
     }
-    *t_event = t_new;
     if (j > TWST_ODE_SAMPLES) return TWST_OK;  /* no change */
     for (i = 0; i < s->ne; ++i) {
         double root;
@@ -338,13 +364,14 @@ int twst_ode_step(twst_ode *s, double t_stop)
     static const double d1 = -12715105075.0 / 11282082432.0, d3 = 87487479700.0 / 32700410799.0,
         d4 = -10690763975.0 / 1880347072.0, d5 = 701980252875.0 / 199316789632.0,
         d6 = -1453857185.0 / 822651844.0, d7 = 69997945.0 / 29380423.0;
-    double xs[12], xn[12], err[12], gn[3], xe[12], ge[3];
+    double xs[12], xn[12], err[12], gn[5], xe[12], ge[5];
     double (*k)[12];
     double h, h_proposed, t_new, t_event, brk, errn, fac11, fac;
     int rc, last, rejected = 0, attempts;
     size_t i;
 
     if (!s) return TWST_ERR_NULL;
+    if (s->stopped) return TWST_ERR_STOPPED;
     if (!isfinite(t_stop) || !(t_stop > s->t)) return TWST_ERR_TIMES;
     k = s->k;
     if (s->road && s->road->next_break) {
@@ -393,7 +420,7 @@ int twst_ode_step(twst_ode *s, double t_stop)
         rejected = 1;
         h_proposed = h / fmin(1.0 / TWST_ODE_FAC_MIN, fac11 / TWST_ODE_SAFE);
     }
-    if (!twst_ode_all_finite(s->nx, xn)) return TWST_ERR_RESULT;
+    if (!twst_nl_finite(s->nx, xn)) return TWST_ERR_RESULT;
     /* accepted: the next step, and the dense output over this one */
     s->facold = fmax(errn, 1e-4);
     {
@@ -417,17 +444,20 @@ int twst_ode_step(twst_ode *s, double t_stop)
     ++s->n_steps;
     if ((rc = s->events(s, t_new, xn, gn)) != TWST_OK) return rc;
     t_event = t_new;
-    if (!s->opt.bilateral && (rc = twst_ode_find_event(s, t_new, gn, &t_event, xe, ge)) != TWST_OK) return rc;
+    if ((rc = twst_ode_find_event(s, t_new, gn, &t_event, xe, ge)) != TWST_OK) return rc;
     s->event = 0;
     for (i = 0; i < s->ne; ++i) s->fired[i] = 0;
     if (t_event < t_new) {
-        /* end the step at the contact change: flip every flag inconsistent there */
+        /* end the step at the event: flip every contact flag inconsistent there; a tip margin stops */
         twst_ode_interp(s, (t_event - s->t_old) / s->h_old, xe);
         if ((rc = s->events(s, t_event, xe, ge)) != TWST_OK) return rc;
         for (i = 0; i < s->ne; ++i) {
             if (twst_ode_wrong(s, i, ge[i]) || (ge[i] == 0.0 && twst_ode_wrong(s, i, gn[i]))) {
                 s->fired[i] = s->mode[i] > 0.5 ? -1 : 1;
-                s->mode[i] = s->mode[i] > 0.5 ? 0.0 : 1.0;
+                if (i < s->nc)
+                    s->mode[i] = s->mode[i] > 0.5 ? 0.0 : 1.0;
+                else
+                    s->stopped = 1;
                 ++s->n_events;
                 s->event = 1;
             }
@@ -447,7 +477,8 @@ int twst_ode_step(twst_ode *s, double t_stop)
 }
 
 /* Integrate an initialized solver through the n output times t[] (t[0] = s->t), writing the states into
- * x[n][nx] and the contact changes into events[]. */
+ * x[n][nx] and the events into events[]; after a terminal event, the samples after its time are not
+ * written. */
 static int twst_ode_run(twst_ode *s, size_t n, const double *t, double *x, size_t max_events, twst_event *events,
                         size_t *n_events)
 {
@@ -474,6 +505,7 @@ static int twst_ode_run(twst_ode *s, size_t n, const double *t, double *x, size_
                 events[ne].direction = s->fired[i];
                 *n_events = ++ne;
             }
+            if (s->stopped) return TWST_OK;
         }
     }
     return TWST_OK;
@@ -481,49 +513,23 @@ static int twst_ode_run(twst_ode *s, size_t n, const double *t, double *x, size_
 
 /* ==================================================================== twst6nl */
 
-/* Parameter rules, from the model data: finite; masses, inertias, stiffnesses
- * and lengths positive, damping non-negative; inside the physical range. */
+/* Parameter rules, from the model data: every value of p in index order by twst_nl_check_value. */
 static int twst6nl_check_p(const double *p)
 {
-    if (!isfinite(p[0])) return TWST_ERR_NONFINITE;
-    if (!(p[0] > 0.0)) return TWST_ERR_NONPOSITIVE;
-    if (p[0] < TWST6NL_P_M1_MIN || p[0] > TWST6NL_P_M1_MAX) return TWST_ERR_RANGE;
-    if (!isfinite(p[1])) return TWST_ERR_NONFINITE;
-    if (!(p[1] > 0.0)) return TWST_ERR_NONPOSITIVE;
-    if (p[1] < TWST6NL_P_M2_MIN || p[1] > TWST6NL_P_M2_MAX) return TWST_ERR_RANGE;
-    if (!isfinite(p[2])) return TWST_ERR_NONFINITE;
-    if (!(p[2] > 0.0)) return TWST_ERR_NONPOSITIVE;
-    if (p[2] < TWST6NL_P_IXX_MIN || p[2] > TWST6NL_P_IXX_MAX) return TWST_ERR_RANGE;
-    if (!isfinite(p[3])) return TWST_ERR_NONFINITE;
-    if (!(p[3] > 0.0)) return TWST_ERR_NONPOSITIVE;
-    if (p[3] < TWST6NL_P_IYY_MIN || p[3] > TWST6NL_P_IYY_MAX) return TWST_ERR_RANGE;
-    if (!isfinite(p[4])) return TWST_ERR_NONFINITE;
-    if (!(p[4] > 0.0)) return TWST_ERR_NONPOSITIVE;
-    if (p[4] < TWST6NL_P_K1_MIN || p[4] > TWST6NL_P_K1_MAX) return TWST_ERR_RANGE;
-    if (!isfinite(p[5])) return TWST_ERR_NONFINITE;
-    if (!(p[5] > 0.0)) return TWST_ERR_NONPOSITIVE;
-    if (p[5] < TWST6NL_P_K2_MIN || p[5] > TWST6NL_P_K2_MAX) return TWST_ERR_RANGE;
-    if (!isfinite(p[6])) return TWST_ERR_NONFINITE;
-    if (!(p[6] > 0.0)) return TWST_ERR_NONPOSITIVE;
-    if (p[6] < TWST6NL_P_K3_MIN || p[6] > TWST6NL_P_K3_MAX) return TWST_ERR_RANGE;
-    if (!isfinite(p[7])) return TWST_ERR_NONFINITE;
-    if (p[7] < 0.0) return TWST_ERR_NEGATIVE;
-    if (p[7] < TWST6NL_P_C1_MIN || p[7] > TWST6NL_P_C1_MAX) return TWST_ERR_RANGE;
-    if (!isfinite(p[8])) return TWST_ERR_NONFINITE;
-    if (p[8] < 0.0) return TWST_ERR_NEGATIVE;
-    if (p[8] < TWST6NL_P_C2_MIN || p[8] > TWST6NL_P_C2_MAX) return TWST_ERR_RANGE;
-    if (!isfinite(p[9])) return TWST_ERR_NONFINITE;
-    if (!(p[9] > 0.0)) return TWST_ERR_NONPOSITIVE;
-    if (p[9] < TWST6NL_P_L1_MIN || p[9] > TWST6NL_P_L1_MAX) return TWST_ERR_RANGE;
-    if (!isfinite(p[10])) return TWST_ERR_NONFINITE;
-    if (!(p[10] > 0.0)) return TWST_ERR_NONPOSITIVE;
-    if (p[10] < TWST6NL_P_L2_MIN || p[10] > TWST6NL_P_L2_MAX) return TWST_ERR_RANGE;
-    if (!isfinite(p[11])) return TWST_ERR_NONFINITE;
-    if (!(p[11] > 0.0)) return TWST_ERR_NONPOSITIVE;
-    if (p[11] < TWST6NL_P_B_MIN || p[11] > TWST6NL_P_B_MAX) return TWST_ERR_RANGE;
-    if (!isfinite(p[12])) return TWST_ERR_NONFINITE;
-    if (!(p[12] > 0.0)) return TWST_ERR_NONPOSITIVE;
-    if (p[12] < TWST6NL_P_H_MIN || p[12] > TWST6NL_P_H_MAX) return TWST_ERR_RANGE;
+    int rc;
+    if ((rc = twst_nl_check_value(p[0], 1, TWST6NL_P_M1_MIN, TWST6NL_P_M1_MAX)) != TWST_OK) return rc;
+    if ((rc = twst_nl_check_value(p[1], 1, TWST6NL_P_M2_MIN, TWST6NL_P_M2_MAX)) != TWST_OK) return rc;
+    if ((rc = twst_nl_check_value(p[2], 1, TWST6NL_P_IXX_MIN, TWST6NL_P_IXX_MAX)) != TWST_OK) return rc;
+    if ((rc = twst_nl_check_value(p[3], 1, TWST6NL_P_IYY_MIN, TWST6NL_P_IYY_MAX)) != TWST_OK) return rc;
+    if ((rc = twst_nl_check_value(p[4], 1, TWST6NL_P_K1_MIN, TWST6NL_P_K1_MAX)) != TWST_OK) return rc;
+    if ((rc = twst_nl_check_value(p[5], 1, TWST6NL_P_K2_MIN, TWST6NL_P_K2_MAX)) != TWST_OK) return rc;
+    if ((rc = twst_nl_check_value(p[6], 1, TWST6NL_P_K3_MIN, TWST6NL_P_K3_MAX)) != TWST_OK) return rc;
+    if ((rc = twst_nl_check_value(p[7], 0, TWST6NL_P_C1_MIN, TWST6NL_P_C1_MAX)) != TWST_OK) return rc;
+    if ((rc = twst_nl_check_value(p[8], 0, TWST6NL_P_C2_MIN, TWST6NL_P_C2_MAX)) != TWST_OK) return rc;
+    if ((rc = twst_nl_check_value(p[9], 1, TWST6NL_P_L1_MIN, TWST6NL_P_L1_MAX)) != TWST_OK) return rc;
+    if ((rc = twst_nl_check_value(p[10], 1, TWST6NL_P_L2_MIN, TWST6NL_P_L2_MAX)) != TWST_OK) return rc;
+    if ((rc = twst_nl_check_value(p[11], 1, TWST6NL_P_B_MIN, TWST6NL_P_B_MAX)) != TWST_OK) return rc;
+    if ((rc = twst_nl_check_value(p[12], 1, TWST6NL_P_H_MIN, TWST6NL_P_H_MAX)) != TWST_OK) return rc;
     return TWST_OK;
 }
 
@@ -1151,6 +1157,47 @@ static void twst6nl_tip_over_kernel(const double *p, double *lateral_accel_g, do
     roll_stiffness[1] = t9;
 }
 
+/* Rollover margin about each tip axis: the terminal event function of a simulation.
+ * 385 operations before CSE, 72 after. */
+static void twst6nl_tip_margin_kernel(const double *p, const double *x, const double *y, double *margin)
+{
+    const double p_L1 = p[9];
+    const double p_L2 = p[10];
+    const double p_b = p[11];
+    const double p_h = p[12];
+    const double x_theta = x[1];
+    const double x_alpha = x[2];
+    (void)y;
+    const double t0 = cos(x_alpha);
+    const double t1 = p_L1*t0;
+    const double t2 = p_L2*t0 + t1;
+    const double t3 = (t2*t2);
+    const double t4 = cos(x_theta);
+    const double t5 = p_b*t4;
+    const double t6 = sin(x_alpha);
+    const double t7 = sin(x_theta);
+    const double t8 = t6*t7;
+    const double t9 = p_L1*t8;
+    const double t10 = p_L2*t8 + t9;
+    const double t11 = t10 - t5;
+    const double t12 = (t11*t11) + t3;
+    const double t13 = -p_h*t0*t7 + t9;
+    const double t14 = t13*t2;
+    const double t15 = -p_h*t6 - t1;
+    const double t16 = p_b*t7;
+    const double t17 = t4*t6;
+    const double t18 = p_L1*t17;
+    const double t19 = p_L2*t17 + t18;
+    const double t20 = -t16 - t19;
+    const double t21 = -t15*t2;
+    const double t22 = -p_h*t0*t4 + t18;
+    const double t23 = t10 + t5;
+    const double t24 = (t23*t23) + t3;
+    const double t25 = t16 - t19;
+    margin[0] = atan2((t11*t15 + t14)/sqrt(t12), -t20*(t11*t13 - t20*t22 + t21)/(t12 + (t20*t20)) - t22);
+    margin[1] = atan2((-t14 - t15*t23)/sqrt(t24), -t22 - t25*(t13*t23 + t21 - t22*t25)/(t24 + (t25*t25)));
+}
+
 int twst6nl_rhs(const double *p, size_t n, const double *x, const double *y, const double *contact, double *xdot)
 {
     int rc, pass;
@@ -1311,8 +1358,32 @@ int twst6nl_tip_over(const double *p, double *lateral_accel_g, double *tilt_angl
     return TWST_OK;
 }
 
+int twst6nl_tip_margin(const double *p, size_t n, const double *x, const double *y, double *margin)
+{
+    int rc, pass;
+    size_t j;
+    double margin_[2];
+    if (!p) return TWST_ERR_NULL;
+    if (n > 0 && (!x || !y || !margin)) return TWST_ERR_NULL;
+    if ((rc = twst6nl_check_p(p)) != TWST_OK) return rc;
+    if (n > 0 && !twst_nl_finite(n * 12, x)) return TWST_ERR_NONFINITE;
+    if (n > 0 && !twst_nl_finite(n * 3, y)) return TWST_ERR_NONFINITE;
+    /* pass 0: every result finite?  pass 1: write them (so that a failing call writes nothing) */
+    for (pass = 0; pass < 2; ++pass) {
+        for (j = 0; j < n; ++j) {
+            twst6nl_tip_margin_kernel(p, x + j * 12, y + j * 3, margin_);
+            if (pass == 0) {
+                if (!twst_nl_finite(2, margin_)) return TWST_ERR_RESULT;
+            } else {
+                twst_nl_copy(2, margin_, margin + j * 2);
+            }
+        }
+    }
+    return TWST_OK;
+}
+
 /* The model as a system for the integrator: road heights from s->road (flat if NULL), contact flags
- * s->mode, event functions = the tyres' compressions. */
+ * s->mode, event functions = the tyres' compressions, then (a model with tip axes) the tip margins. */
 static int twst6nl_road(const twst_ode *s, double t, double *y)
 {
     size_t i;
@@ -1338,6 +1409,12 @@ static int twst6nl_ode_events(const twst_ode *s, double t, const double *x, doub
     int rc;
     if ((rc = twst6nl_road(s, t, y)) != TWST_OK) return rc;
     twst6nl_compression_kernel(s->p, x, y, g);
+    if (s->opt.terminal) {
+        twst6nl_tip_margin_kernel(s->p, x, y, g + 3);
+    } else {
+        size_t i;
+        for (i = 3; i < 5; ++i) g[i] = 1.0;  /* never falls: not a terminal event */
+    }
     return TWST_OK;
 }
 
@@ -1354,7 +1431,8 @@ int twst6nl_ode_init(twst_ode *s, const double *p, const twst_road *road, const 
     if (x0 && !twst_nl_finite(12, x0)) return TWST_ERR_NONFINITE;
     twst6nl_static_kernel(p, xs, strut, tyre);
     s->nx = 12;
-    s->ne = 3;
+    s->ne = 5;
+    s->nc = 3;
     s->rhs = twst6nl_ode_rhs;
     s->events = twst6nl_ode_events;
     twst_nl_copy(13, p, s->p);
@@ -1385,25 +1463,15 @@ int twst6nl_simulate(const double *p, const twst_road *road, const twst_ode_opti
 
 /* ==================================================================== twst2nl */
 
-/* Parameter rules, from the model data: finite; masses, inertias, stiffnesses
- * and lengths positive, damping non-negative; inside the physical range. */
+/* Parameter rules, from the model data: every value of p in index order by twst_nl_check_value. */
 static int twst2nl_check_p(const double *p)
 {
-    if (!isfinite(p[0])) return TWST_ERR_NONFINITE;
-    if (!(p[0] > 0.0)) return TWST_ERR_NONPOSITIVE;
-    if (p[0] < TWST2NL_P_M1_MIN || p[0] > TWST2NL_P_M1_MAX) return TWST_ERR_RANGE;
-    if (!isfinite(p[1])) return TWST_ERR_NONFINITE;
-    if (!(p[1] > 0.0)) return TWST_ERR_NONPOSITIVE;
-    if (p[1] < TWST2NL_P_M2_MIN || p[1] > TWST2NL_P_M2_MAX) return TWST_ERR_RANGE;
-    if (!isfinite(p[2])) return TWST_ERR_NONFINITE;
-    if (!(p[2] > 0.0)) return TWST_ERR_NONPOSITIVE;
-    if (p[2] < TWST2NL_P_K1_MIN || p[2] > TWST2NL_P_K1_MAX) return TWST_ERR_RANGE;
-    if (!isfinite(p[3])) return TWST_ERR_NONFINITE;
-    if (!(p[3] > 0.0)) return TWST_ERR_NONPOSITIVE;
-    if (p[3] < TWST2NL_P_K2_MIN || p[3] > TWST2NL_P_K2_MAX) return TWST_ERR_RANGE;
-    if (!isfinite(p[4])) return TWST_ERR_NONFINITE;
-    if (p[4] < 0.0) return TWST_ERR_NEGATIVE;
-    if (p[4] < TWST2NL_P_C_MIN || p[4] > TWST2NL_P_C_MAX) return TWST_ERR_RANGE;
+    int rc;
+    if ((rc = twst_nl_check_value(p[0], 1, TWST2NL_P_M1_MIN, TWST2NL_P_M1_MAX)) != TWST_OK) return rc;
+    if ((rc = twst_nl_check_value(p[1], 1, TWST2NL_P_M2_MIN, TWST2NL_P_M2_MAX)) != TWST_OK) return rc;
+    if ((rc = twst_nl_check_value(p[2], 1, TWST2NL_P_K1_MIN, TWST2NL_P_K1_MAX)) != TWST_OK) return rc;
+    if ((rc = twst_nl_check_value(p[3], 1, TWST2NL_P_K2_MIN, TWST2NL_P_K2_MAX)) != TWST_OK) return rc;
+    if ((rc = twst_nl_check_value(p[4], 0, TWST2NL_P_C_MIN, TWST2NL_P_C_MAX)) != TWST_OK) return rc;
     return TWST_OK;
 }
 
@@ -1642,7 +1710,7 @@ int twst2nl_static(const double *p, double *x0, double *strut_force, double *tyr
 }
 
 /* The model as a system for the integrator: road heights from s->road (flat if NULL), contact flags
- * s->mode, event functions = the tyres' compressions. */
+ * s->mode, event functions = the tyres' compressions, then (a model with tip axes) the tip margins. */
 static int twst2nl_road(const twst_ode *s, double t, double *y)
 {
     size_t i;
@@ -1685,6 +1753,7 @@ int twst2nl_ode_init(twst_ode *s, const double *p, const twst_road *road, const 
     twst2nl_static_kernel(p, xs, strut, tyre);
     s->nx = 4;
     s->ne = 1;
+    s->nc = 1;
     s->rhs = twst2nl_ode_rhs;
     s->events = twst2nl_ode_events;
     twst_nl_copy(5, p, s->p);

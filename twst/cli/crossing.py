@@ -10,7 +10,8 @@ from ..io import files, params, tables
 from . import common
 
 HELP = ("the nonlinear 6-DOF vehicle (exact rotation, gravity, tyres that leave the road) over one bump in time, "
-        "with its stability figures; roll is positive when the left side rises")
+        "with its stability figures; roll is positive when the left side rises. The model holds until the vehicle "
+        "rolls over (its CG passes over a tip axis): a crossing ends there, and its figures are up to then")
 
 # the first CSV columns, in this order (issue 8): the coordinates with these roles (model data), then each
 # tyre's force, then every other output of the model
@@ -32,22 +33,16 @@ def add_common(c, what: str) -> None:
                         "after the last wheel leaves it)")
 
 
-def load_model_and_bump(args, needed_by: str):
+def load_model_and_bump(args, needed_by: str, max_sets: int | None = None, what: str = ""):
     from ..analysis import stability
     from ..core.nonlinear import MODELS
     model = MODELS["twst6nl"]
     ps = common.load(args.params)
-    sets, varied = common.computing(stability.parameter_sets, model, ps, "vehicle", needed_by)
-    height, length = common.computing(stability.bump_dimensions, ps, needed_by)
+    sets, varied = common.parameter_sets(ps, model, needed_by, max_sets=max_sets, what=what)
+    height, length = common.computing(stability.bump_dimensions, ps, needed_by, source=ps.path)
     if args.duration is not None and not (math.isfinite(args.duration) and 0 < args.duration <= 600):
         raise common.UsageError(f"--duration {args.duration:g}: must be a number of seconds in (0, 600]")
     return model, ps, sets, varied, height, length
-
-
-def speed_limits():
-    from ..core import description
-    q = description.bump_quantities()["speed_kmh"]
-    return q["lower"], q["upper"]
 
 
 def columns(model, c):
@@ -94,9 +89,19 @@ def text_report(model, ps, road, speed_kmh, c, f) -> list:
               f"static tip-over threshold (rigid vehicle): {th['lateral_accel_g']:.3f} g, tilt-table angle "
               f"{th['tilt_angle_deg']:.1f} deg, roll about the tip axis {th['roll_about_tip_axis_deg']:.1f} deg; "
               f"with suspension roll compliance {th['compliant_lateral_accel_g']:.3f} g",
-              f"rolled over: {'YES' if f.rolled_over else 'no'} (largest roll about a tip axis "
-              f"{f.max_tip_roll_deg:.2f} deg of {th['roll_about_tip_axis_deg']:.1f})"]
+              rolled_over_line(model, f)]
     return lines
+
+
+def rolled_over_line(model, f) -> str:
+    th = f.tip_over
+    if not f.rolled_over:
+        return (f"rolled over: no (largest roll about a tip axis {f.max_tip_roll_deg:.2f} deg of "
+                f"{th['roll_about_tip_axis_deg']:.1f})")
+    ax = next(a for a in model.info["tip_axes"] if a["name"] == f.rolled_over_axis)
+    return (f"rolled over: YES at t = {f.rolled_over_at_s:.4f} s, about the tip axis through the "
+            f"{' and '.join(ax['through'])} contacts (the CG passed over it, lifting {ax['lifts']}); the model does "
+            "not hold past it, so the crossing ends there and every figure above is up to then")
 
 
 def run(args) -> int:
@@ -110,21 +115,21 @@ def run(args) -> int:
     if len(sets) != 1:
         raise common.UsageError(f"{ps.path}: {len(sets)} parameter sets ({', '.join(varied)} have several "
                                 "values); twst crossing needs one (twst stability takes them all)")
-    lo, hi = speed_limits()
-    speed = args.speed_kmh if args.speed_kmh is not None else ps.bump.get("speed_kmh")
-    if speed is None:
+    if args.speed_kmh is not None:
+        speed = float(common.bump_speeds(args.speed_kmh, single=True)[0])
+    elif "speed_kmh" in ps.bump:
+        speed = ps.bump["speed_kmh"]  # checked against the same range by the parameter loader
+    else:
         raise common.UsageError(f"{ps.path}: no speed: give --speed-kmh V or [bump] speed_kmh")
-    if not (math.isfinite(speed) and lo <= speed <= hi):
-        raise common.UsageError(f"--speed-kmh {speed:g}: outside {lo:g} to {hi:g} km/h")
     from ..analysis import crossing
     from ..road.wheels import bump_under
     p = sets[0]
-    road = common.computing(bump_under, model, p, args.road, height, length, speed / 3.6)
-    c = common.computing(crossing.crossing, model, p, road, duration=args.duration)
+    road = common.computing(bump_under, model, p, args.road, height, length, speed / 3.6, source=ps.path)
+    c = common.computing(crossing.crossing, model, p, road, duration=args.duration, source=ps.path)
     f = crossing.figures(c)
-    text = common.computing(lambda: tables.csv_matrix(*columns(model, c))) if csv_target else None
+    text = common.computing(lambda: tables.csv_matrix(*columns(model, c)), source=ps.path) if csv_target else None
     result = f.as_json()
-    common.computing(tables.check_finite, [v for v in _numbers(result)], "crossing figures")
+    common.computing(tables.check_finite, [v for v in _numbers(result)], "crossing figures", source=ps.path)
     out = common.reporter(csv_target) if not args.json else (lambda *a: None)
     if args.json:
         print(json.dumps(result, indent=2))
@@ -158,17 +163,18 @@ def _numbers(obj):
 def add(sub) -> None:
     c = sub.add_parser("crossing", help=HELP, description=HELP + ".")
     add_common(c, "the crossing")
-    c.add_argument("--speed-kmh", type=float, metavar="V", help="speed over the bump in km/h (default: [bump] "
+    c.add_argument("--speed-kmh", metavar="V", help="speed over the bump in km/h (default: [bump] "
                    "speed_kmh of the file)")
     c.add_argument("--csv", metavar="FILE", help="write the time history (- for standard output): t_s, "
                    "road_front_m, road_rear_left_m, road_rear_right_m, heave_m, roll_deg (positive when the left "
                    "side rises), pitch_deg (nose up), tyre_force_front_N, tyre_force_rear_left_N, "
                    "tyre_force_rear_right_N (total normal forces, never negative), then wheel displacements, "
                    "suspension deflections (extension +), tyre compressions, contact flags (1 on the road), ltr, "
-                   "lift_accel_*_g and tip_roll_*_deg")
+                   "lift_accel_*_g and tip_roll_*_deg; after a rollover the history ends at the last sample before it")
     c.add_argument("--plot", metavar="FILE.png", help="write the time histories as a PNG")
     c.add_argument("--json", action="store_true", help="print the figures as one JSON object: peak_roll_deg, "
                    "peak_pitch_deg, peak_heave_m, airborne_s and min_tyre_force_N (by tyre), tip_over "
                    "(lateral_accel_g, tilt_angle_deg, roll_about_tip_axis_deg, ...), min_lift_lateral_accel_g, "
-                   "rolled_over, ...")
+                   "rolled_over, rolled_over_at_s and rolled_over_axis (null unless it rolled over), simulated_s "
+                   "(the time the figures cover: up to the rollover, if there was one), ...")
     c.set_defaults(func=run)

@@ -85,13 +85,17 @@ def tyre_force_ratio(sw, omega: float, m2: float):
 
 
 def bode(omega, curves, title: str, x_label="frequency w [rad/s]"):
-    """curves: list of (label, complex response array, unit); both panels have a legend."""
+    """curves: list of (label, magnitude, lag [deg], unit), the lag in the
+    convention of the CSV (``*_lag_deg``: behind the road, in (-180, 180]);
+    both panels have a legend.  The lag curve is broken where it wraps."""
     fig, (a1, a2) = plt.subplots(2, 1, figsize=(8, 6.5), sharex=True)
-    for label, h, unit in curves:
-        a1.semilogy(omega, np.abs(h), label=f"{label} [{unit}/m]")
-        a2.plot(omega, -np.degrees(np.unwrap(np.angle(h))), label=label)
+    for label, mag, lag, unit in curves:
+        a1.semilogy(omega, mag, label=f"{label} [{unit}/m]")
+        lag = np.array(lag, dtype=float)
+        lag[1:][np.abs(np.diff(lag)) > 180] = np.nan  # no vertical line across a wrap at +-180
+        a2.plot(omega, lag, label=label)
     a1.set_ylabel("|response| per m of road")
-    a2.set_ylabel("phase lag behind road [deg]")
+    a2.set_ylabel("phase lag behind road [deg], (-180, 180]")
     a2.set_xlabel(x_label)
     a1.set_title(title, fontsize=10)
     return styled(fig, (a1, a2))
@@ -145,7 +149,9 @@ def crossing_6dof(c, f, title: str):
     ax.plot(c.t, np.degrees(c.coordinate("pitch")), "C2", label="pitch (nose up +) [deg]")
     ax.set_ylabel("angle [deg]")
     ax.legend(fontsize=8, loc="lower right")
-    a1.set_title(f"{title}\npeak roll {f.peak_roll_deg:.2f} deg, pitch {f.peak_pitch_deg:.2f} deg", fontsize=10)
+    rolled = (f"; ROLLED OVER at {f.rolled_over_at_s:.3f} s (the CG passed over a tip axis): the crossing ends there"
+              if f.rolled_over else "")
+    a1.set_title(f"{title}\npeak roll {f.peak_roll_deg:.2f} deg, pitch {f.peak_pitch_deg:.2f} deg{rolled}", fontsize=10)
     for tyre in m.tyre_names:
         a2.plot(c.t, c.of_kind("tyre_force", tyre), label=f"{tyre} (in the air {f.airborne_s[tyre]:.3f} s)")
     a2.axhline(0.0, color="r", lw=1)
