@@ -19,6 +19,8 @@ RUNTIME := $(shell find twst -name '*.py' -o -name '*.toml') $(wildcard generate
            $(wildcard generated/fmu/*.[ch] generated/fmu/*/*.[ch] generated/fmu/*/*.xml)
 REPORT  := build/report
 PREFIX  ?= /usr/local
+# a relative PREFIX would write a relative prefix= into twst.pc: make it absolute
+override PREFIX := $(abspath $(PREFIX))
 DESTDIR ?=
 
 .PHONY: all venv derive check build install test bench report fmu clean FORCE

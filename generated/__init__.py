@@ -1,2 +1,2 @@
-# generated — do not edit. Written by `make derive` (python -m derive generate); source hash 08b1fec6ceec0a89.
+# generated — do not edit. Written by `make derive` (python -m derive generate); source hash e31bd9ac6ad4231c.
 """Generated data of twst, installed as twst._generated."""

@@ -330,6 +330,24 @@ def test_labels_that_are_tables_are_a_clear_error(tmp_path, case):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["lab.toml"]
 
 
+
+LABELLED = GOOD.replace("m1 = 150.0", "m1 = [150.0, 190.0]").replace("k1 = 50000", "k1 = [48000, 51000]") + """
+[labels]
+m1 = ["light", "heavy"]
+k1 = ["kb", "kd"]
+"""
+
+
+@pytest.mark.parametrize("command", [["frf"], ["modes"], ["ride", "--road-class", "C", "--speed-kmh", "40"]])
+def test_labels_name_the_swept_values_in_every_commands_set_labels(tmp_path, command):
+    (tmp_path / "lab.toml").write_text(LABELLED)
+    r = run_twst(*command, "--params", "lab.toml", cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    # four sets, each told apart by both labelled values (in the model's parameter order)
+    for k1, klab in (("48,000", "kb"), ("51,000", "kd")):
+        for m1, mlab in (("150", "light"), ("190", "heavy")):
+            assert f"m1 = {m1} kg ({mlab}), k1 = {k1} N/m ({klab})" in r.stdout, r.stdout
+
 @pytest.mark.parametrize("args, message", [
     (("sweep", "--params", "nope", "--csv", "o.csv"), "nope: no such file or preset"),
     (("sweep", "--params", "bad.toml", "--csv", "o.csv"), "key 'corner.m1': must be positive"),

@@ -291,6 +291,10 @@ def test_variables_names_units_starts_and_variability(fmus, name):
     from twst.io import params
     model = {"twst6": twst.TWST6NL, "twst2": twst.TWST2NL}[name]
     md = read_model_description(str(fmus[name]))
+    # every text an importer shows is filled in: no format field left unformatted
+    texts = [md.description] + [v.description for v in md.modelVariables]
+    assert not [t for t in texts if re.search(r"\{[A-Za-z_][^}]*\}", t or "")]
+    assert re.search(r"shifted \d[\d.e+-]* m towards", md.description)
     by = lambda causality: [v for v in md.modelVariables if v.causality == causality]  # noqa: E731
     params_ = by("parameter")
     assert [v.name for v in params_] == model.parameter_names  # m1, m2, Ixx, ..., h / m1, m2, k1, k2, c

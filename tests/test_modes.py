@@ -132,6 +132,7 @@ def test_overdamped_modes_are_reported_not_dropped(rickshaw):
     M, C, K = np.diag([ms, mu]), c * np.array([[1, -1], [-1, 1.0]]), np.array([[k1, -k1], [-k1, k1 + k2]])
     ref = follow_damping(M, C, K)
     assert m.overdamped.tolist() == [False, True]
+    assert [d["overdamped"] for d in m.mode_dicts()] == [False, True]  # what twst modes --json prints
     la, lb = ref[1]
     assert la.imag == 0 and lb.imag == 0
     assert np.isclose(m.f_n_hz[1], np.sqrt(la.real * lb.real) / (2 * np.pi), rtol=1e-9)
@@ -198,7 +199,9 @@ def test_twst_modes_json_is_what_the_issue_specifies(rickshaw, tmp_path):
     assert data[0]["parameters"] == dict(zip(twst.TWST6.parameter_names, rickshaw))
     modes = data[0]["modes"]
     assert len(modes) == 6
-    assert all(set(d) == {"f_undamped_hz", "f_n_hz", "f_damped_hz", "damping_ratio", "name", "shape"} for d in modes)
+    assert all(set(d) == {"f_undamped_hz", "f_n_hz", "f_damped_hz", "damping_ratio", "overdamped", "name", "shape"}
+               for d in modes)
+    assert all(d["overdamped"] is (d["damping_ratio"] > 1) for d in modes)
     assert [d["f_undamped_hz"] for d in modes] == sorted(d["f_undamped_hz"] for d in modes)
     assert all(list(d["shape"]) == twst.TWST6.coordinate_names for d in modes)
     w = np.sqrt(scipy.linalg.eigh(*paper_matrices(*rickshaw)[::-2], eigvals_only=True)) / (2 * np.pi)

@@ -100,6 +100,22 @@ def test_good_file_and_presets_load(tmp_path):
     assert all(rick.sources["vehicle", n] for n in twst.TWST6.parameter_names)  # every value has its source
 
 
+
+@pytest.mark.parametrize("name", params.preset_names())
+def test_a_presets_corner_is_its_vehicles_rear_corner(name):
+    """A preset with both tables describes one vehicle: its [corner] is the
+    [vehicle]'s rear corner by the paper's renaming, written here from its
+    meaning (the body's static share over one rear strut, the rear spring,
+    the tyre, the rear damper) to the values' printed precision."""
+    ps = params.load(name)
+    if not {"vehicle", "corner"} <= set(ps.models):
+        pytest.skip(f"{name} has not both [vehicle] and [corner]")
+    v = {k: vals[0] for k, vals in ps.values("vehicle").items()}
+    c = {k: vals[0] for k, vals in ps.values("corner").items()}
+    share = v["m1"] * v["L1"] / (v["L1"] + v["L2"]) / 2   # the rear axle's share, over one of two struts
+    assert c["m1"] == pytest.approx(share, abs=0.05)
+    assert (c["m2"], c["k1"], c["k2"], c["c"]) == (v["m2"], v["k2"], v["k3"], v["c2"])
+
 # ------------------------------------------------------------------ property-based
 
 INFO = twst.core.description.model_info()

@@ -143,6 +143,16 @@ def test_twst6_commands_do_not_need_h(tmp_path):
     assert r.returncode == 0, r.stderr
 
 
+def test_the_stability_study_never_swaps_a_users_vehicle_for_the_preset(tmp_path):
+    # a [vehicle] without h: the summary cannot judge stability on the user's
+    # vehicle, and says so, instead of silently judging the rickshaw preset's
+    f = vehicle_file(tmp_path, drop=("h",))
+    f.write_text(f.read_text() + "speed_kmh = 40\n[corner]\nm1 = 146.3\nm2 = 10.3\nk1 = 48000\nk2 = 250490\nc = 2207.5\n")
+    r = run_twst("summary", "--params", str(f), cwd=tmp_path)
+    assert r.returncode == 2 and r.stdout == ""
+    assert r.stderr.count("\n") == 1 and "missing key 'vehicle.h'" in r.stderr and str(f.name) in r.stderr
+
+
 # ------------------------------------------------------------------ the report's section
 
 @pytest.fixture(scope="module")

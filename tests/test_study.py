@@ -134,6 +134,10 @@ def test_bump_speed_and_frequency():
     assert round(float(bump.omega_from_speed(50 / 3.6, 4.8)), 2) == 18.18
     assert math.isclose(float(bump.speed_from_omega(bump.omega_from_speed(12.3, 4.8), 4.8)), 12.3)
     assert math.isclose(float(bump.kmh(bump.speed_from_omega(15.95, 4.8))), 15.95 * 4.8 / (2 * math.pi) * 3.6)
+    # eq. (10): H/2 (1 - cos wt) oscillates by H/2 about H/2; arrays broadcast
+    assert bump.amplitude(0.12) == pytest.approx(0.06, rel=1e-15)
+    v = np.array([5.0, 10.0, 20.0])
+    assert np.allclose(bump.omega_from_speed(v, 4.8), 2 * np.pi * v / 4.8, rtol=1e-15)
 
 
 def test_six_dof_static_tyre_loads_carry_the_weight():

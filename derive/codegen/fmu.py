@@ -343,8 +343,9 @@ def context(name: str, source_hash: str, version: tuple) -> dict:
                  + ".")
     description = (
         f"{m.title}. States from the static equilibrium for the parameters given: "
-        + ", ".join(f"{c.name} ({c.description})" for c in m.coordinates) + " and their rates. Model Exchange: one event indicator per tyre (its compression, shifted {HYSTERESIS_M:g} m towards "
-        "its contact mode), so that the importer locates every lift-off and touch-down; the contact modes are "
+        + ", ".join(f"{c.name} ({c.description})" for c in m.coordinates)
+        + f" and their rates. Model Exchange: one event indicator per tyre (its compression, shifted {HYSTERESIS_M:g} "
+        "m towards its contact mode), so that the importer locates every lift-off and touch-down; the contact modes are "
         "discrete states switched at those events. Co-Simulation: the generated Dormand-Prince 5(4) integrator, "
         "error-controlled substeps inside each communication step (relative tolerance from fmi2SetupExperiment, "
         f"default {DEFAULT_TOLERANCE:g}; absolute {ATOL_PER_RTOL:g} times that), each contact change located on the "

@@ -18,6 +18,16 @@ PROFILE_OF_TIME = PROFILE_OF_DISTANCE.subs(distance, v * t)
 OMEGA = 2 * sp.pi * v / L  # angular frequency of the profile in time
 MEAN_HEIGHT = H / 2
 AMPLITUDE = H / 2
+omega = sp.Symbol("omega", positive=True)
+SPEED_OF_OMEGA = sp.solve(sp.Eq(omega, OMEGA), v)[0]  # the speed at which the bump excites omega
+
+
+def relations() -> dict:
+    """The bump's relations for the runtime (model_info.json), in the names of
+    the [bump] table (height, length) and speed [m/s], omega [rad/s]."""
+    names = {H: sp.Symbol("height"), L: sp.Symbol("length"), v: sp.Symbol("speed"), omega: sp.Symbol("omega")}
+    return {key: str(expr.subs(names)) for key, expr in (("omega", OMEGA), ("speed", SPEED_OF_OMEGA),
+                                                         ("amplitude", AMPLITUDE), ("mean_height", MEAN_HEIGHT))}
 
 # What a bump description may hold, with its accepted ranges: from a 1 mm
 # joint to a 1 m obstacle, a 10 cm strip to a 100 m plateau, walking pace to

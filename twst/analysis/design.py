@@ -66,7 +66,7 @@ import numpy as np
 from ..io import params as params_mod
 from ..road import iso8608
 from . import nlp, ride, sweep
-from .sets import set_label
+from .sets import Varied, set_label, value_labels
 
 TYRE_LOAD_RATIO = 1 / 3  # RMS dynamic tyre load <= static load / 3 (lift-off probability 0.13 %, Gaussian)
 TRAVEL_FRACTION = 1 / 3  # RMS suspension travel <= travel_m / 3
@@ -326,7 +326,7 @@ def problem_from(ps, model) -> Problem:
                                         f"(key '{table_name}.{name}') is outside the bounds {lo:g} to {hi:g}")
     vals = {n: (v[:1] if n in bounds else v) for n, v in values.items()}
     _, sets = sweep.parameter_grid(vals, model.parameter_names)
-    varied = [n for n in model.parameter_names if len(vals[n]) > 1]
+    varied = Varied([n for n in model.parameter_names if len(vals[n]) > 1], value_labels(model, ps, vals))
     labels = [set_label(model, p, varied) for p in sets]
     names = list(bounds)
     return Problem(model, sets, names, [bounds[n][0] for n in names], [bounds[n][1] for n in names],

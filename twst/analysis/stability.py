@@ -28,7 +28,7 @@ class Point:
 class Stability:
     model: object
     sets: np.ndarray  # (S, NP)
-    varied: list  # names of the parameters that differ between sets
+    varied: tuple  # names of the parameters that differ between sets (sets.Varied: with the file's labels)
     speeds_kmh: np.ndarray
     wheels: str
     height: float
@@ -62,4 +62,4 @@ def stability(model, sets, varied, wheels: str, height: float, length: float, sp
             road = road_wheels.bump_under(model, p, wheels, height, length, v / 3.6)
             c = crossing_mod.crossing(model, p, road, duration=duration, rtol=rtol, atol=atol)
             points.append(Point(s, p, float(v), crossing_mod.figures(c)))
-    return Stability(model, sets, list(varied), speeds, wheels, height, length, points)
+    return Stability(model, sets, varied, speeds, wheels, height, length, points)

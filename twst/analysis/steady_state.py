@@ -7,7 +7,8 @@ import numpy as np
 def lag_deg(h):
     """Phase lag of a complex response behind its input in degrees, in (-180, 180]."""
     lag = -np.degrees(np.angle(h))
-    return np.where(lag <= -180.0, lag + 360.0, lag)
+    # + 0.0 turns the -0 of a zero response (angle 0) into 0
+    return np.where(lag <= -180.0, lag + 360.0, lag) + 0.0
 
 
 def cycle(model, p, omega: float, amplitude: float, outputs, road_input: int = 0, n: int = 361):

@@ -59,7 +59,7 @@ def excitation(ps: ParameterSet) -> list:
 def road_amplitude(ps: ParameterSet) -> float:
     if "height" not in ps.bump:
         raise ParamError(f"{ps.path}: missing key 'bump.height' (m)")
-    return ps.bump["height"] / 2
+    return bump.amplitude(ps.bump["height"])
 
 
 def parameter_grid(values: dict, names) -> tuple:

@@ -107,9 +107,11 @@ def parse_range(text: str, option: str, what: str, unit: str, upper: float, allo
         else:
             raise ValueError
     except ValueError:
-        raise UsageError(f"{option}: malformed range '{text}': expected {form}, e.g. 1:60:300") from None
+        kind = "value" if allow_single and len(parts) == 1 else "range"
+        raise UsageError(f"{option}: malformed {kind} '{text}': expected {form}, e.g. 1:60:300") from None
     if not (math.isfinite(start) and math.isfinite(stop)):
-        raise UsageError(f"{option}: malformed range '{text}': values must be finite")
+        kind = "value" if len(parts) == 1 else "range"
+        raise UsageError(f"{option}: malformed {kind} '{text}': values must be finite")
     if start < 0:
         raise UsageError(f"{option} {text}: {what} must not be negative ({start:g} {unit})")
     if stop > upper:

@@ -118,7 +118,8 @@ def run(args) -> int:
     if speed is not None:
         cols.append(("at speed", "km/h", ".1f"))
     cols.append(("", "", ""))
-    out(tables.text_table(cols, rows[:20]) + (f"\n... {len(rows) - 20} more sets in the CSV" if len(rows) > 20 else ""))
+    more = f"\n... {len(rows) - 20} more sets" + (" in the CSV" if csv_target else "") if len(rows) > 20 else ""
+    out(tables.text_table(cols, rows[:20]) + more)
     if csv_target:
         files.write_text(csv_target, text)
         if csv_target.kind != "stdout":

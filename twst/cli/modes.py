@@ -19,7 +19,8 @@ def _components(shape: dict, energy, units: dict) -> str:
     parts = []
     for (c, v), e in zip(shape.items(), energy):
         if e >= 0.01:
-            unit = "" if c == ref else (f" {units[c]}" if units[c] == units[ref] else f" {units[c]}/{units[ref]}")
+            # a component per unit of the reference one: dimensionless when both have one unit
+            unit = "" if c == ref or units[c] == units[ref] else f" {units[c]}/{units[ref]}"
             parts.append(f"{c} {v:+.3g}{unit}" if c != ref else f"{c} +1")
     return ", ".join(parts)
 
@@ -78,6 +79,6 @@ def add(sub) -> None:
     m.add_argument("--model", choices=sorted(MODELS), help="twst2 ([corner]) or twst6 ([vehicle]); "
                    "default: twst6 when the file has a [vehicle] table")
     m.add_argument("--json", action="store_true", help="print a list, one object per parameter set: "
-                   "{parameters, modes: [{f_undamped_hz, f_n_hz, f_damped_hz, damping_ratio, name, shape}]}")
+                   "{parameters, modes: [{f_undamped_hz, f_n_hz, f_damped_hz, damping_ratio, overdamped, name, shape}]}")
     m.add_argument("--plot", metavar="DIR", help="write a picture of each mode shape into DIR")
     m.set_defaults(func=run)

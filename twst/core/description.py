@@ -75,5 +75,12 @@ def bump_quantities() -> dict:
     return {q["name"]: q for q in model_info()["bump"]}
 
 
+def bump_relations() -> dict:
+    """The bump's relations (eqs. (10), (12)) as make derive wrote them from
+    derive/model/road.py: 'omega', 'speed', 'amplitude', 'mean_height' ->
+    an expression over height, length [m], speed [m/s], omega [rad/s] and pi."""
+    return model_info()["bump_relations"]
+
+
 def frequency_range() -> dict:
     return model_info()["frequency"]

@@ -75,14 +75,14 @@ class Modes:
 
     def mode_dicts(self, index=()) -> list:
         """The modes of one parameter set (``index`` into the stack axes) as
-        plain dicts: f_undamped_hz, f_n_hz, f_damped_hz, damping_ratio, name,
+        plain dicts: f_undamped_hz, f_n_hz, f_damped_hz, damping_ratio, overdamped, name,
         shape (coordinate name -> component)."""
         out = []
         for k in range(len(self.coordinate_names)):
             at = tuple(index) + (k,)
             out.append({"f_undamped_hz": float(self.f_undamped_hz[at]), "f_n_hz": float(self.f_n_hz[at]),
                         "f_damped_hz": float(self.f_damped_hz[at]), "damping_ratio": float(self.damping_ratio[at]),
-                        "name": str(self.names[at]),
+                        "overdamped": bool(self.overdamped[at]), "name": str(self.names[at]),
                         "shape": {c: float(v) for c, v in zip(self.coordinate_names, self.shapes[at])}})
         return out
 

@@ -34,6 +34,7 @@ import numpy as np
 
 from ..analysis import crossing as crossing_mod
 from ..analysis import stability as stability_mod
+from ..analysis.sets import occupants_text
 from ..core import description, expression
 from ..core.nonlinear import MODELS
 from ..io import params
@@ -112,9 +113,11 @@ class StabilityStudy:
 
 
 def base_vehicle(ps) -> tuple:
-    """(values by name, sources, where from): the file's [vehicle] with h, else the rickshaw preset."""
+    """(values by name, sources, where from): the file's [vehicle] (which must
+    then have h: a vehicle of the user's is never replaced), else, for a file
+    of 2-DOF corners such as the paper's, the rickshaw preset."""
     src = ps
-    if "vehicle" not in ps.models or "h" not in ps.models["vehicle"]:
+    if "vehicle" not in ps.models:
         src = params.load_preset("rickshaw")
     vals = src.nonlinear("vehicle", "the stability study")
     return ({n: vals[n][0] for n in SIX.parameter_names}, {n: src.sources.get(("vehicle", n), "")
@@ -194,6 +197,16 @@ def _rollover(cs) -> str:
            f"{crit:.1f} deg"
 
 
+def _outcome(cs) -> str:
+    """What happens to the cases: their tyre and their rollover, with why a
+    lift-off without a rollover still counts as unsafe."""
+    lifted = any(x > 0 for x in _airborne(cs))
+    rolled = any(c.figures.rolled_over for c in cs)
+    if lifted and not rolled:
+        return f"{_lifts(cs)} (unsafe: no margin left against tipping while it is in the air), yet {_rollover(cs)}"
+    return f"{_lifts(cs)}; {_rollover(cs)}"
+
+
 def judge(cases) -> list:
     """The paper's stability claims, judged on the 6-DOF crossings; every
     sentence follows from the computed figures."""
@@ -207,7 +220,7 @@ def judge(cases) -> list:
          ("by rolling over" if rolled_ke else "")
     claims.append(Claim(
         "unsafe_ke", "Rollover-unstable with 3-4 occupants over the 15.95 rad/s bump with 68,600 N/m on one rear wheel",
-        f"{_lifts(ke)}; {_rollover(ke)}",
+        _outcome(ke),
         "reproduced" if all(c.unsafe for c in ke) else "not reproduced",
         "Unsafe here means a rear tyre leaves the road (no margin left against tipping while it is in the air) or "
         "the CG passes over a tip axis. " + (f"The claim holds {by}" if all(c.unsafe for c in ke) else
@@ -235,7 +248,7 @@ def judge(cases) -> list:
     claims.append(Claim(
         "safe_mid", "With 48,000-51,000 N/m the vehicle is safe at both excitation frequencies",
         f"{len(unsafe_mid)} of {len(mid)} cases ({mid_springs} x {n_loads} loads x {n_speeds} speeds) are unsafe: "
-        f"{_lifts(mid)}; {_rollover(mid)}",
+        f"{_outcome(mid)}",
         "reproduced" if not unsafe_mid else "not reproduced", detail))
     by_w = {w: [c for c in cases if c.spring == KE and c.omega == w] for w in PAPER_OMEGAS}
     air_w = {w: max(_airborne(cs)) for w, cs in by_w.items()}
@@ -337,7 +350,7 @@ def compute(ps) -> StabilityStudy:
     map_loads = (min(loads), max(loads))
     sets = np.array([vehicle_vector(v, k, m) for k in springs for m in map_loads])
     smap = stability_mod.stability(SIX, sets, ["k2", "m1"], WHEELS, height, length, MAP_SPEEDS)
-    map_labels = [f"{labels.get(k, '')} {k:,.0f} N/m, {occupants.get(m, '')} occupants ({body_mass(m, v):.0f} kg)"
+    map_labels = [f"{labels.get(k, '')} {k:,.0f} N/m, {occupants_text(occupants.get(m, ''))} ({body_mass(m, v):.0f} kg)"
                   for k in springs for m in map_loads]
     cases = grid_cases(v, height, length, springs, labels, loads, occupants)
     claims = judge(cases)

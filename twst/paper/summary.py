@@ -12,7 +12,9 @@ def verdict_counts() -> str:
     counts = {}
     for e in description.verification()["equations"]:
         counts[e["status"]] = counts.get(e["status"], 0) + 1
-    return "paper's equations (1)-(31): " + ", ".join(f"{n} {s}" for s, n in counts.items())
+    plural = {"erratum": "errata", "definition": "definitions"}  # "confirmed" is its own plural
+    return "paper's equations (1)-(31): " + ", ".join(f"{n} {s if n == 1 else plural.get(s, s)}"
+                                                      for s, n in counts.items())
 
 
 def lines(study, crossing: bool = True) -> list:
@@ -33,7 +35,7 @@ def lines(study, crossing: bool = True) -> list:
 
 def stability_lines(st) -> list:
     """The 6-DOF study (twst.paper.stability): its answer and the paper's stability claims judged."""
-    out = [f"6-DOF, {st.vehicle_source}: {st.answer}"]
+    out = [f"stability, on '{st.vehicle_source}': {st.answer}"]
     out += [f"{c.verdict:>15}: {c.claim} -- {c.computed}" for c in st.claims]
     return out
 

@@ -44,7 +44,7 @@ def amplitude_vs_occupants(sw, number: int, omega: float, m2: float, criterion_m
     _integer_ticks(ax, sw)
     ax.set_xlabel(xlabel)
     ax.set_ylabel("body amplitude |X1| [m]")
-    ax.set_title(figures.heading(number, f"body amplitude vs load, {omega} rad/s, {m2} kg wheel") + "\n"
+    ax.set_title(figures.heading(number, f"body amplitude vs load, {omega:.4g} rad/s, {m2} kg wheel") + "\n"
                  f"road amplitude H/2 = {sw.road_amplitude:.2f} m; amplitudes not shifted by 0.08 m", fontsize=10)
     return styled(fig, ax)
 
@@ -62,7 +62,7 @@ def one_cycle(cycle, number: int):
     ax.set_xlim(0, 360)
     ax.set_xticks(range(0, 361, 60))
     ax.set_title(figures.heading(number, "one steady-state cycle over the bump") + "\n"
-                 f"k1 = {c['k1']:,.0f} N/m, m1 = {c['m1']} kg, m2 = {c['m2']} kg, {c['omega']} rad/s", fontsize=10)
+                 f"k1 = {c['k1']:,.0f} N/m, m1 = {c['m1']} kg, m2 = {c['m2']} kg, {c['omega']:.4g} rad/s", fontsize=10)
     return styled(fig, ax)
 
 
@@ -80,7 +80,7 @@ def tyre_force_ratio(sw, omega: float, m2: float):
     ax.set_xlabel(xlabel)
     ax.set_ylabel("dynamic tyre force amplitude / static wheel load [-]")
     ax.set_ylim(bottom=0)
-    ax.set_title(f"Limit of the linear model: tyre force over the bump\n{omega} rad/s, {m2} kg wheel", fontsize=10)
+    ax.set_title(f"Limit of the linear model: tyre force over the bump\n{omega:.4g} rad/s, {m2} kg wheel", fontsize=10)
     return styled(fig, ax)
 
 

@@ -14,6 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..analysis.sets import occupants_text
 from ..core import description
 from ..core.compiled import MODELS
 from ..paper import claims as claims_mod
@@ -304,7 +305,7 @@ def _stability(out: Path, studies) -> list:
         "<p>The paper's five rear springs with the lightest and the heaviest of its loads, 5-60 km/h. Table 1's "
         "loads are corner masses (rear weight x 0.5 less the wheel); the 2-DOF renaming m1_corner = m1 L1 / "
         "(2 (L1 + L2)) maps them back to body masses "
-        + ", ".join(f"{m:g} kg ({o} occupants) -> {b:.0f} kg" for m, o, b in st.mass_mapping)
+        + ", ".join(f"{m:g} kg ({occupants_text(o)}) -> {b:.0f} kg" for m, o, b in st.mass_mapping)
         + "; the roll and pitch inertias scale with the mass.</p>",
         "<img src='stability_map.png' alt='stability map'>",
         "<h3>The paper's stability claims, judged with the 6-DOF model</h3>",

@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 
 from .figure import finish as _finish
-from .figure import plt
+from .figure import plt, save as _save
 
 from ..analysis import iso2631
 
@@ -95,6 +95,4 @@ def comfort_grid(rows: list, cols: list, values, title: str, path: Path, fmt: st
     fig.colorbar(im, ax=ax, label=label)
     ax.set_title(title, fontsize=9)
     fig.tight_layout()
-    fig.savefig(path, dpi=100, format="png")
-    plt.close(fig)
-    return path
+    return _save(fig, path, dpi=100)

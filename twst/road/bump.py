@@ -1,11 +1,14 @@
 """The CROW speed bump of eq. (10): a one-period cosine of height H and length
 L. Crossed at speed v, its oscillating part has angular frequency 2*pi*v/L
 and amplitude H/2 (eq. (12), with the time variable the paper leaves out).
-Its profile in time is generated C (``twst_bump_heights``, printed from
+Its relations are the model data's (derive/model/road.py, written into
+model_info.json); its profile in time is generated C (``twst_bump_heights``, printed from
 derive/model/road.py; ``twst.road.wheels.BumpUnderWheels.heights``)."""
 import math
 
 import numpy as np
+
+from ..core import description, expression
 
 
 def _plain(x):
@@ -14,14 +17,25 @@ def _plain(x):
     return float(x) if x.ndim == 0 else x
 
 
+def _relation(name: str, **values):
+    """One of the bump's relations from the model data, evaluated (arrays broadcast)."""
+    values = {k: np.asarray(v, dtype=float) for k, v in values.items()}
+    return _plain(expression.evaluate(description.bump_relations()[name], {**values, "pi": math.pi}))
+
+
 def omega_from_speed(speed_m_s, length_m):
     """Excitation frequency [rad/s] of a bump of length L [m] crossed at v [m/s]."""
-    return _plain(2 * math.pi * np.asarray(speed_m_s, dtype=float) / length_m)
+    return _relation("omega", speed=speed_m_s, length=length_m)
 
 
 def speed_from_omega(omega_rad_s, length_m):
     """Speed [m/s] at which a bump of length L [m] excites omega [rad/s]."""
-    return _plain(np.asarray(omega_rad_s, dtype=float) * length_m / (2 * math.pi))
+    return _relation("speed", omega=omega_rad_s, length=length_m)
+
+
+def amplitude(height_m):
+    """Amplitude [m] of the oscillating part of a bump of height H [m]."""
+    return _relation("amplitude", height=height_m)
 
 
 def kmh(speed_m_s):

@@ -1,6 +1,6 @@
 /*
  * generated — do not edit.  Written by `make derive` (python -m derive generate)
- * from template fmu/fmu_config.h.jinja; source hash 08b1fec6ceec0a89
+ * from template fmu/fmu_config.h.jinja; source hash e31bd9ac6ad4231c
  * (SHA-256 of derive/ and the pinned generator versions).
  */
 /* twst6.fmu: sizes and identity of the model twst6nl (TWST 6-DOF, nonlinear: exact body rotation, gravity, tyres that leave the road). */
@@ -8,7 +8,7 @@
 #define TWST_FMU_CONFIG_H
 
 #define FMU_MODEL_IDENTIFIER "twst6"
-#define FMU_GUID "{fd3b6070-5895-4463-83e1-2de38db92aaf}"
+#define FMU_GUID "{ec0b300a-58bf-44f3-8129-4220b1ac26c7}"
 #define FMU_NP   13  /* parameters */
 #define FMU_NY   3  /* inputs: road heights */
 #define FMU_NX   12  /* continuous states */
