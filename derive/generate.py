@@ -60,7 +60,7 @@ def model_info() -> dict:
             "errors": [{"code": c, "name": n, "message": t} for c, n, t in api.ERRORS],
             "library_api": [api.library_name(proto) for _, proto, _ in api.LIBRARY],
             "frequency": _quantity(road.FREQUENCY), "bump": [_quantity(q) for q in road.BUMP],
-            "bump_relations": road.relations(),
+            "bump_relations": road.relations(), "road_roughness": _quantity(road.ROUGHNESS),
             "models": {}, "renaming_2dof": [list(r) for r in RENAMING],
             # 6-DOF parameter -> expression over the 2-DOF ones (prefixed) and the 6-DOF ones, solved by SymPy
             "renaming_2dof_inverse": {"prefix": renaming.PREFIX,

@@ -1,2 +1,2 @@
-# generated — do not edit. Written by `make derive` (python -m derive generate); source hash e31bd9ac6ad4231c.
+# generated — do not edit. Written by `make derive` (python -m derive generate); source hash c40893feea50f530.
 """Generated data of twst, installed as twst._generated."""

@@ -82,6 +82,22 @@ def random_twst2(rng, n=1):
     return random_sets(twst.TWST2, rng, n)
 
 
+# A small valid parameter file: one 2-DOF corner, the paper's bump, one frequency
+GOOD_CORNER_FILE = """title = "t"
+[corner]
+m1 = 150.0
+m2 = 10.0
+k1 = 50000
+k2 = 250000
+c = 2000
+[bump]
+height = 0.12
+length = 4.8
+[excitation]
+omega = [15.95]
+"""
+
+
 def run_twst(*args, cwd, timeout=300, **kwargs):
     """The twst command as a user runs it (python -m twst), in folder cwd."""
     return subprocess.run([sys.executable, "-m", "twst", *map(str, args)], cwd=cwd, capture_output=True, text=True,

@@ -12,23 +12,9 @@ import pytest
 
 import twst
 from conftest import ROOT
-from helpers import corner, one_error_line, run_twst
+from helpers import GOOD_CORNER_FILE as GOOD, corner, one_error_line, run_twst
 from twst.cli import main
 from twst.io import params
-
-GOOD = """title = "t"
-[corner]
-m1 = 150.0
-m2 = 10.0
-k1 = 50000
-k2 = 250000
-c = 2000
-[bump]
-height = 0.12
-length = 4.8
-[excitation]
-omega = [15.95]
-"""
 
 
 def _csv(path):

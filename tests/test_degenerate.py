@@ -7,20 +7,9 @@ import numpy as np
 import pytest
 
 import twst
-from helpers import one_error_line, run_twst
+from helpers import GOOD_CORNER_FILE, one_error_line, run_twst
 
-CORNER = """title = "t"
-[corner]
-m1 = 150.0
-m2 = 10.0
-k1 = 50000
-k2 = 250000
-c = 2000
-[bump]
-height = 0.12
-length = 4.8
-speed_kmh = 40
-"""
+CORNER = GOOD_CORNER_FILE.replace("[excitation]\nomega = [15.95]\n", "speed_kmh = 40\n")  # the bump speed sets omega
 VEHICLE = """title = "v"
 [vehicle]
 m1 = 440.0

@@ -16,27 +16,13 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 import twst
-from helpers import run_twst
+from helpers import GOOD_CORNER_FILE as GOOD, run_twst
 from twst.io import params
 
 if sys.version_info >= (3, 11):
     import tomllib
 else:  # pragma: no cover
     import tomli as tomllib
-
-GOOD = """title = "t"
-[corner]
-m1 = 150.0
-m2 = 10.0
-k1 = 50000
-k2 = 250000
-c = 2000
-[bump]
-height = 0.12
-length = 4.8
-[excitation]
-omega = [15.95]
-"""
 
 
 @pytest.mark.parametrize("edit, message", [

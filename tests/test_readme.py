@@ -33,7 +33,6 @@ from helpers import readme_block, readme_blocks
 from twst.cli import COMMANDS, build_parser
 from twst.analysis.ride import ride_quantities
 from twst.io import params
-from twst.road import iso8608
 
 TEXT = (ROOT / "README.md").read_text(encoding="utf-8")
 BLOCKS = readme_blocks()
@@ -371,7 +370,8 @@ def test_the_range_table_equals_the_model_data():
         want += [(name, p["name"], p["unit"], p["lower"], p["upper"]) for p in m["parameters"]
                  if p["name"] in m["extra_parameters"]]
     want += [("bump", q["name"], q["unit"], q["lower"], q["upper"]) for q in INFO["bump"]]
-    want.append(("road", "gd0", "m^3", *iso8608.GD0_RANGE))
+    q = INFO["road_roughness"]
+    want.append(("road", q["name"], q["unit"], q["lower"], q["upper"]))
     q = INFO["frequency"]
     want.append(("every model", q["name"], q["unit"], q["lower"], q["upper"]))
     got = []

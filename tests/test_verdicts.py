@@ -80,10 +80,25 @@ def _must_contain(eq_id) -> list:
 NUMERATORS = {"25": "k2*(c*s + k1)", "26": "k2*(m1*s**2 + c*s + k1)", "27": "-k2*m1*s**2", "31": "-k2*m1*s**2"}
 
 
+# The verdicts, written here from reading the paper against the derivation
+# (not taken from derive/paper/checks.py, whose EXPECTED guards make derive):
+# errata: (10) has no time variable, (11) drops the bump's mean height, (29)'s
+# phase-lag formula is not a phase, (31) names one phase twice; definitions
+# of symbols and ratios (13)-(22).
+VERDICTS = {**{n: "confirmed" for n in (1, 2, 3, 4, 5, 6, 7, 8, 9, 12, 23, 24, 25, 26, 27, 28, 30)},
+            **{n: "erratum" for n in (10, 11, 29, 31)},
+            **{n: "definition" for n in (13, 14, 15, 16, 17, 18, 19, 20, 21, 22)}}
+
+
+def test_the_build_guards_the_same_verdicts():
+    assert checks.EXPECTED == {str(n): s for n, s in VERDICTS.items()}
+    assert sorted(VERDICTS) == list(range(1, 32))
+
+
 @pytest.mark.parametrize("eq_id", [str(n) for n in range(1, 32)])
 def test_each_equation_has_its_expected_verdict_and_detail(verdicts, eq_id):
     v = verdicts[eq_id]
-    assert v.status == checks.EXPECTED[eq_id], v.detail
+    assert v.status == VERDICTS[int(eq_id)], v.detail
     for text in _must_contain(eq_id):
         assert text in v.detail, (text, v.detail)
     if eq_id in NUMERATORS:  # the transfer function the detail prints is the one derived here

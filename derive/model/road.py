@@ -38,6 +38,10 @@ BUMP = (
     Quantity("speed_kmh", "speed over the bump v, eq. (12)", "km/h", 0.1, 200.0),
 )
 
+# A random road's roughness (ISO 8608 Gd(n0)) accepted: far below class A
+# (16e-6 m^3) to far above class H (16e-6 * 4^7 m^3).
+ROUGHNESS = Quantity("gd0", "ISO 8608 Gd(n0) at n0 = 0.1 cycles/m", "m^3", 1.0e-9, 1.0)
+
 # Frequencies the generated code accepts: 0 to 1e5 rad/s (16 kHz), far above
 # any mode of a vehicle of rigid bodies; beyond it the model means nothing.
 FREQUENCY = Quantity("omega", "angular excitation frequency", "rad/s", 0.0, 1.0e5)

@@ -23,6 +23,21 @@ def add_params(p) -> None:
                         "(default: paper); a file of that name wins over a preset")
 
 
+def add_model(p) -> None:
+    """--model: which linear model a command works on (``model_for``)."""
+    from ..core.compiled import MODELS
+    p.add_argument("--model", choices=sorted(MODELS), help="twst2 ([corner]) or twst6 ([vehicle]); "
+                   "default: twst6 when the file has a [vehicle] table")
+
+
+def write_csv(target, text: str, out, quiet: bool = False) -> None:
+    """Write a command's CSV (built before anything is written) and say where,
+    unless it went to standard output or ``quiet`` (a --json run)."""
+    files.write_text(target, text)
+    if target.kind != "stdout" and not quiet:
+        out(f"wrote {target}")
+
+
 def load(spec: str) -> params.ParameterSet:
     try:
         return params.load(spec)

@@ -136,9 +136,7 @@ def run(args) -> int:
     for line in text_report(model, ps, road, speed, c, f):
         out(line)
     if csv_target:
-        files.write_text(csv_target, text)
-        if csv_target.kind != "stdout" and not args.json:
-            out(f"wrote {csv_target}")
+        common.write_csv(csv_target, text, out, quiet=args.json)
     if plot_target:
         from ..render import plots
         title = (f"{ps.title.split(':')[0]}: bump {road.height:g} m x {road.length:g} m under {road.wheels} at "

@@ -7,7 +7,6 @@ from __future__ import annotations
 import json
 import sys
 
-from ..core.compiled import MODELS
 from ..io import files, tables
 from . import common
 
@@ -147,8 +146,7 @@ def add(sub) -> None:
     r = sub.add_parser("design", help="the springs and dampers with the best worst-case ride that keep every load "
                        "case's tyres on the road and suspension inside its travel (IPOPT, exact gradients)")
     common.add_params(r)
-    r.add_argument("--model", choices=sorted(MODELS), help="twst2 ([corner]) or twst6 ([vehicle]); "
-                   "default: twst6 when the file has a [vehicle] table")
+    common.add_model(r)
     r.add_argument("--json", action="store_true", help="print one object: optimum, objective_a_w_m_s2, active, "
                    "load_cases, evaluations, converged, start (and more)")
     r.add_argument("--plot", metavar="DIR", help="write the comfort / road-holding trade-off (Pareto front) and the "

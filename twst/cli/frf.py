@@ -6,7 +6,6 @@ import numpy as np
 
 from ..analysis.sets import set_label
 from ..core import description
-from ..core.compiled import MODELS
 from ..io import files, tables
 from . import common
 
@@ -121,9 +120,7 @@ def run(args) -> int:
     more = f"\n... {len(rows) - 20} more sets" + (" in the CSV" if csv_target else "") if len(rows) > 20 else ""
     out(tables.text_table(cols, rows[:20]) + more)
     if csv_target:
-        files.write_text(csv_target, text)
-        if csv_target.kind != "stdout":
-            out(f"wrote {csv_target}")
+        common.write_csv(csv_target, text, out)
     if plot_target:
         from ..render import plots
         curves, shown = plot_curves(model, sets, varied, H, b)
@@ -140,8 +137,7 @@ def run(args) -> int:
 def add(sub) -> None:
     f = sub.add_parser("frf", help="frequency response of either model over a frequency or speed range")
     common.add_params(f)
-    f.add_argument("--model", choices=sorted(MODELS), help="twst2 ([corner]) or twst6 ([vehicle]); "
-                   "default: twst6 when the file has a [vehicle] table")
+    common.add_model(f)
     g = f.add_mutually_exclusive_group()
     g.add_argument("--omega", metavar="START:STOP:N", help="frequencies in rad/s (default 0.5:60:300)")
     g.add_argument("--speed-kmh", metavar="START:STOP:N", help="speeds over the bump in km/h")

@@ -5,7 +5,6 @@ from __future__ import annotations
 import json
 
 from ..analysis.sets import set_label
-from ..core.compiled import MODELS
 from ..io import files, tables
 from . import common
 
@@ -76,8 +75,7 @@ def run(args) -> int:
 def add(sub) -> None:
     m = sub.add_parser("modes", help="natural frequencies, damping ratios and shapes of either model")
     common.add_params(m)
-    m.add_argument("--model", choices=sorted(MODELS), help="twst2 ([corner]) or twst6 ([vehicle]); "
-                   "default: twst6 when the file has a [vehicle] table")
+    common.add_model(m)
     m.add_argument("--json", action="store_true", help="print a list, one object per parameter set: "
                    "{parameters, modes: [{f_undamped_hz, f_n_hz, f_damped_hz, damping_ratio, overdamped, name, shape}]}")
     m.add_argument("--plot", metavar="DIR", help="write a picture of each mode shape into DIR")

@@ -148,9 +148,7 @@ def run(args) -> int:
         out("sF/Fs: RMS dynamic tyre load / static load; P(lift-off) = Phi(-Fs/sF), Gaussian")
         out(summary_table(res, sets, varied))
     if csv_target:
-        files.write_text(csv_target, text)
-        if csv_target.kind != "stdout":
-            out(f"wrote {csv_target}")
+        common.write_csv(csv_target, text, out)
     if plot_dir:
         with files.staged_dir(plot_dir) as stage:
             n = plots(stage, model, sets, res, varied, out)
@@ -161,8 +159,7 @@ def run(args) -> int:
 def add(sub) -> None:
     r = sub.add_parser("ride", help="comfort, road holding and suspension travel over an ISO 8608 random road")
     common.add_params(r)
-    r.add_argument("--model", choices=sorted(MODELS), help="twst2 ([corner]) or twst6 ([vehicle]); "
-                   "default: twst6 when the file has a [vehicle] table")
+    common.add_model(r)
     g = r.add_mutually_exclusive_group(required=True)
     g.add_argument("--road-class", metavar="X", help="ISO 8608 class A-H (the class's geometric mean Gd(n0))")
     g.add_argument("--gd0", metavar="VALUE", help="Gd(n0) in m^3 at n0 = 0.1 cycles/m (class C: 256e-6)")

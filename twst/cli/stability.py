@@ -74,9 +74,7 @@ def run(args) -> int:
     th = st.points[0].figures.tip_over
     out(f"static tip-over threshold of set 0 (rigid): {th['lateral_accel_g']:.3f} g")
     if csv_target:
-        files.write_text(csv_target, text)
-        if csv_target.kind != "stdout" and not args.json:
-            out(f"wrote {csv_target}")
+        common.write_csv(csv_target, text, out, quiet=args.json)
     if plot_dir:
         from ..render import plots
         with files.staged_dir(plot_dir) as stage:

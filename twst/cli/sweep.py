@@ -34,9 +34,7 @@ def run(args) -> int:
     out(f"limits of the linear model: {claims.liftoff_summary(sw)}; largest suspension travel "
         f"{max(r['suspension_travel_m'] for r in sw.rows):.3f} m peak to peak")
     if csv_target:
-        files.write_text(csv_target, text)
-        if csv_target.kind != "stdout":
-            out(f"wrote {csv_target}")
+        common.write_csv(csv_target, text, out)
     if plot_dir:
         from ..render import plots
         with files.staged_dir(plot_dir) as stage:

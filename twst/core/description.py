@@ -82,5 +82,10 @@ def bump_relations() -> dict:
     return model_info()["bump_relations"]
 
 
+def road_roughness() -> dict:
+    """The accepted ISO 8608 Gd(n0) of a random road (name, unit, lower, upper), from the model data."""
+    return model_info()["road_roughness"]
+
+
 def frequency_range() -> dict:
     return model_info()["frequency"]

@@ -32,6 +32,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..core import description
 from ..core.errors import TwstError
 
 N0 = 0.1  # reference spatial frequency [cycles/m]
@@ -40,7 +41,8 @@ DEFAULT_BAND = (0.01, 10.0)  # cycles/m (ISO 8608:2016 notes 2 and 3)
 CLASSES = "ABCDEFGH"
 # geometric mean of each class's Gd(n0) [m^3]: A = 16e-6, each class x4
 CLASS_GD0 = {c: 16e-6 * 4.0 ** i for i, c in enumerate(CLASSES)}
-GD0_RANGE = (1e-9, 1.0)  # accepted Gd(n0) [m^3]: far below class A to far above class H
+# accepted Gd(n0) [m^3], from the model data (derive/model/road.py): far below class A to far above class H
+GD0_RANGE = (description.road_roughness()["lower"], description.road_roughness()["upper"])
 
 
 @dataclass(frozen=True)

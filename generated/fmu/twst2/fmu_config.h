@@ -1,6 +1,6 @@
 /*
  * generated — do not edit.  Written by `make derive` (python -m derive generate)
- * from template fmu/fmu_config.h.jinja; source hash e31bd9ac6ad4231c
+ * from template fmu/fmu_config.h.jinja; source hash c40893feea50f530
  * (SHA-256 of derive/ and the pinned generator versions).
  */
 /* twst2.fmu: sizes and identity of the model twst2nl (TWST rear corner, 2-DOF, nonlinear: gravity and a tyre that leaves the road). */
@@ -8,7 +8,7 @@
 #define TWST_FMU_CONFIG_H
 
 #define FMU_MODEL_IDENTIFIER "twst2"
-#define FMU_GUID "{6ee948ad-1b89-4810-9d7a-4dcd0b381d9b}"
+#define FMU_GUID "{eb79dc6c-7df3-474d-8f9a-240b47166eab}"
 #define FMU_NP   5  /* parameters */
 #define FMU_NY   1  /* inputs: road heights */
 #define FMU_NX   4  /* continuous states */
