@@ -365,3 +365,11 @@ def test_bad_input_exits_2_with_one_line_and_writes_nothing(tmp_path, args, mess
     assert message in line
     leftovers = {p.name for p in tmp_path.iterdir()} - {"bad.toml"}
     assert not leftovers, leftovers
+
+
+def test_a_twst_source_that_is_not_a_checkout_is_one_line(tmp_path):
+    import os
+    env = {**os.environ, "TWST_SOURCE": str(tmp_path / "nowhere")}
+    line = one_error_line(run_twst("check", cwd=tmp_path, env=env))
+    assert "TWST_SOURCE=" in line and "not a twst source checkout" in line
+    assert run_twst("check", "--recorded", cwd=tmp_path, env=env).returncode == 0  # --recorded needs none

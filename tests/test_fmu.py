@@ -353,6 +353,18 @@ def test_model_exchange_and_co_simulation_reproduce_twst_crossing(fmus, fmpy_app
         assert np.allclose(times, events, atol=1e-5 * fig.airborne_s["rear_left"])
 
 
+def test_stock_fmpy_model_exchange_reproduces_twst_crossing_too(fmus):
+    """Without the input workaround FMPy's CVode sees each input only at its
+    output points (its RHS does not apply input=), so it takes far more steps
+    — yet the issue's 1e-4 holds as FMPy ships, on the case whose tyre leaves the road."""
+    from fmpy import sundials
+    assert sundials.CVodeSolver.f.__module__ == "fmpy.sundials", "the workaround leaked into this test"
+    road, t_end, fig = reference(40)
+    me = simulate(fmus["twst6"], "ModelExchange", t_end, input_table(road, t_end, TWST6_INPUTS),
+                  relative_tolerance=1e-7, output_interval=1e-3)
+    check_against(me, fig, ME_RTOL, ME_RTOL)
+
+
 def test_a_changed_parameter_gives_twst_crossing_with_that_parameter(fmus, tmp_path, fmpy_applies_inputs_in_rhs):
     """k2 = 68,600 N/m (the rear spring the paper calls unsafe) as a start value, against `twst crossing`
     with a parameter file holding that value.  CS with 0.5 ms steps: with inputs held over each step its

@@ -87,15 +87,20 @@ def test_good_file_and_presets_load(tmp_path):
 
 
 
-@pytest.mark.parametrize("name", params.preset_names())
+BOTH_TABLES = [n for n in params.preset_names() if {"vehicle", "corner"} <= set(params.load(n).models)]
+
+
+def test_a_preset_describes_one_vehicle_in_both_models():
+    assert "rickshaw" in BOTH_TABLES
+
+
+@pytest.mark.parametrize("name", BOTH_TABLES)
 def test_a_presets_corner_is_its_vehicles_rear_corner(name):
     """A preset with both tables describes one vehicle: its [corner] is the
     [vehicle]'s rear corner by the paper's renaming, written here from its
     meaning (the body's static share over one rear strut, the rear spring,
     the tyre, the rear damper) to the values' printed precision."""
     ps = params.load(name)
-    if not {"vehicle", "corner"} <= set(ps.models):
-        pytest.skip(f"{name} has not both [vehicle] and [corner]")
     v = {k: vals[0] for k, vals in ps.values("vehicle").items()}
     c = {k: vals[0] for k, vals in ps.values("corner").items()}
     share = v["m1"] * v["L1"] / (v["L1"] + v["L2"]) / 2   # the rear axle's share, over one of two struts

@@ -12,8 +12,12 @@ from .common import UsageError
 
 
 def _source_checkout() -> Path | None:
-    """A twst source tree to re-derive from: $TWST_SOURCE, or the current folder."""
-    for candidate in (os.environ.get("TWST_SOURCE"), os.getcwd()):
+    """A twst source tree to re-derive from: $TWST_SOURCE (which must be one),
+    or the current folder."""
+    given = os.environ.get("TWST_SOURCE")
+    if given and not (Path(given) / "derive" / "__main__.py").is_file():
+        raise UsageError(f"TWST_SOURCE={given}: not a twst source checkout (no derive/__main__.py)")
+    for candidate in (given, os.getcwd()):
         if candidate and (Path(candidate) / "derive" / "__main__.py").is_file():
             return Path(candidate)
     return None

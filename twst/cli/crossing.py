@@ -110,7 +110,7 @@ def run(args) -> int:
     if plot_target and not args.plot.lower().endswith(".png"):
         raise common.UsageError(f"--plot {args.plot}: expected a .png file name")
     if args.json and csv_target and csv_target.kind == "stdout":
-        raise common.UsageError("--json and --csv -: only one of them can use standard output")
+        raise common.UsageError(f"--json and --csv {args.csv} both write to standard output; give --csv a file name")
     model, ps, sets, varied, height, length = load_model_and_bump(args, "twst crossing")
     if len(sets) != 1:
         raise common.UsageError(f"{ps.path}: {len(sets)} parameter sets ({', '.join(varied)} have several "

@@ -119,7 +119,7 @@ def run(args) -> int:
     csv_target = common.file_target(args.csv, "--csv")
     plot_dir = common.dir_target(args.plot, "--plot")
     if args.json and csv_target is not None and csv_target.kind == "stdout":
-        raise common.UsageError("--json and --csv - both write to standard output; give --csv a file name")
+        raise common.UsageError(f"--json and --csv {args.csv} both write to standard output; give --csv a file name")
     road = road_from(args)
     speeds = common.bump_speeds(args.speed_kmh)
     ps = common.load(args.params)

@@ -43,7 +43,7 @@ def run(args) -> int:
     csv_target = common.file_target(args.csv, "--csv")
     plot_dir = common.dir_target(args.plot, "--plot")
     if args.json and csv_target and csv_target.kind == "stdout":
-        raise common.UsageError("--json and --csv -: only one of them can use standard output")
+        raise common.UsageError(f"--json and --csv {args.csv} both write to standard output; give --csv a file name")
     speeds = common.bump_speeds(args.speed_kmh)
     model, ps, sets, varied, height, length = load_model_and_bump(
         args, "twst stability", max_sets=MAX_CROSSINGS // len(speeds),
