@@ -18,7 +18,8 @@ def table(verdicts) -> str:
         lines.append(f"({v.id:>2})  {v.status:<13} {detail}{flag}")
     counts = {s: sum(v.status == s for v in verdicts) for s in STATUSES}
     bad = sum(not v.agrees for v in verdicts)
-    lines.append(", ".join(f"{n} {s}" for s, n in counts.items() if n)
+    plural = {"erratum": "errata", "definition": "definitions"}  # "confirmed" is its own plural
+    lines.append(", ".join(f"{n} {s if n == 1 else plural.get(s, s)}" for s, n in counts.items() if n)
                  + (f"; {bad} MISMATCH" if bad else "; every equation has its expected verdict"))
     return "\n".join(lines)
 
