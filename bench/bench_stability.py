@@ -23,7 +23,9 @@ import twst
 from twst.analysis import crossing as crossing_mod
 from twst.road.wheels import bump_under
 
-P = np.array([440, 10.3, 145, 330, 26000, 48000, 250490, 1200, 2207.5, 1.33, 0.67, 0.575, 0.55])
+RICKSHAW = dict(m1=440, m2=10.3, Ixx=145, Iyy=330, k1=26000, k2=48000, k3=250490, c1=1200, c2=2207.5, L1=1.33,
+                L2=0.67, b=0.575, h=0.55)
+P = twst.TWST6NL.vector(**RICKSHAW)
 G = 9.80665
 RTOL, ATOL = 1e-8, 1e-10
 SPEEDS = np.linspace(5.0, 60.0, 56)
@@ -35,7 +37,9 @@ class UserVehicle:
     """The 6-DOF vehicle as a user would code it from Newton-Euler."""
 
     def __init__(self, p):
-        (self.m1, self.m2, self.Ixx, self.Iyy, k1, k2, self.k3, c1, c2, L1, L2, b, self.h) = p
+        v = dict(zip(twst.TWST6NL.parameter_names, p, strict=True))
+        self.m1, self.m2, self.Ixx, self.Iyy, self.k3, self.h = (v[n] for n in ("m1", "m2", "Ixx", "Iyy", "k3", "h"))
+        k1, k2, c1, c2, L1, L2, b = (v[n] for n in ("k1", "k2", "c1", "c2", "L1", "L2", "b"))
         self.tops = np.array([[L1, 0, 0], [-L2, b, 0], [-L2, -b, 0]], float)
         self.k, self.c = np.array([k1, k2, k2]), np.array([c1, c2, c2])
         self.F0 = self.m1 * G * np.array([L2, L1 / 2, L1 / 2]) / (L1 + L2)

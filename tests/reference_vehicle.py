@@ -20,7 +20,11 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 G = 9.80665
-RICKSHAW = np.array([440, 10.3, 145, 330, 26000, 48000, 250490, 1200, 2207.5, 1.33, 0.67, 0.575, 0.55])
+# The order in which this reference reads a parameter vector (a test checks it is twst6nl's)
+NAMES = ("m1", "m2", "Ixx", "Iyy", "k1", "k2", "k3", "c1", "c2", "L1", "L2", "b", "h")
+RICKSHAW_VALUES = dict(m1=440, m2=10.3, Ixx=145, Iyy=330, k1=26000, k2=48000, k3=250490, c1=1200, c2=2207.5,
+                       L1=1.33, L2=0.67, b=0.575, h=0.55)
+RICKSHAW = np.array([RICKSHAW_VALUES[n] for n in NAMES], float)
 
 
 def rot_x(a):
@@ -35,8 +39,8 @@ def rot_y(a):
 
 class Vehicle:
     def __init__(self, p):
-        (self.m1, self.m2, self.Ixx, self.Iyy, self.k1, self.k2, self.k3, self.c1, self.c2,
-         self.L1, self.L2, self.b, self.h) = p
+        for name, value in zip(NAMES, p, strict=True):
+            setattr(self, name, float(value))
         m1, L1, L2 = self.m1, self.L1, self.L2
         self.tops = np.array([[L1, 0, 0], [-L2, self.b, 0], [-L2, -self.b, 0]], float)
         self.k = np.array([self.k1, self.k2, self.k2])
@@ -90,7 +94,8 @@ def cg_inside_axis(p, s, through=("front", "rear_right")):
     through two contact points, turned with the body's exact attitude (the
     contacts fixed to it: front (L1, 0, -h), rear (-L2, +-b, -h)): positive on
     the vehicle's side, as at rest; zero when the CG is over the tip axis."""
-    L1, L2, b, h = p[9], p[10], p[11], p[12]
+    v = dict(zip(NAMES, p, strict=True))
+    L1, L2, b, h = v["L1"], v["L2"], v["b"], v["h"]
     pts = {"front": [L1, 0, -h], "rear_left": [-L2, b, -h], "rear_right": [-L2, -b, -h]}
 
     def across(theta, alpha):

@@ -9,13 +9,18 @@ import numpy as np
 import pytest
 
 import twst
-from reference_vehicle import RICKSHAW, bump_road, simulate as reference
+from reference_vehicle import NAMES, RICKSHAW, bump_road, simulate as reference
 from twst.analysis import crossing as crossing_mod
 from twst.road.wheels import bump_under
 
 SIX = twst.TWST6NL
 TYRES = ("front", "rear_left", "rear_right")
 CASES = {"rear_left 30 km/h": ("rear_left", 30.0), "full 40 km/h": ("full", 40.0)}
+
+
+def test_the_reference_reads_parameters_in_the_models_order():
+    # the independent reference unpacks a vector by its own list of names
+    assert twst.TWST6NL.parameter_names == list(NAMES)
 
 
 def airborne(events, n=3):
@@ -135,12 +140,12 @@ def test_two_dof_corner_against_newton():
     against Newton's law for two masses with a tyre that can only push,
     written here."""
     from scipy.integrate import solve_ivp
-    p = np.array([219.7, 10.3, 68600.0, 250490.0, 2207.5])
+    p = twst.TWST2NL.vector(m1=219.7, m2=10.3, k1=68600.0, k2=250490.0, c=2207.5)
     v = 15.95 * 4.8 / (2 * math.pi)
     road = bump_under(twst.TWST2NL, p, "rear", 0.12, 4.8, v)
     t = np.linspace(0, road.crossing_time + 1.0, 2001)
     sim = twst.TWST2NL.simulate(p, t, road)
-    m1, m2, k1, k2, c = p
+    m1, m2, k1, k2, c = 219.7, 10.3, 68600.0, 250490.0, 2207.5  # Newton's law below, in its own names
     g = 9.80665
 
     def f(tt, s):
@@ -202,7 +207,7 @@ def test_a_model_without_tip_axes_has_no_stability_figures_and_no_nan():
     """The 2-DOF corner (twst2nl) has no roll and no CG height: its figures
     omit the stability ones instead of writing NaN."""
     two = twst.TWST2NL
-    p = np.array([219.7, 10.3, 68600.0, 250490.0, 2207.5])
+    p = two.vector(m1=219.7, m2=10.3, k1=68600.0, k2=250490.0, c=2207.5)
     f = crossing_mod.figures(crossing_mod.crossing(two, p, bump_under(two, p, "rear", 0.12, 4.8, 12.0)))
     d = f.as_json()
     numbers = [d["peak_heave_m"], d["simulated_s"], *d["airborne_s"].values(), *d["min_tyre_force_N"].values()]

@@ -393,7 +393,7 @@ def test_twst2_fmu_reproduces_the_corner_over_the_bump(fmus, fmpy_applies_inputs
     import twst
     from twst.road.wheels import bump_under
     model = twst.TWST2NL
-    p = np.array([219.7, 10.3, 68600.0, 250490.0, 2207.5])
+    p = twst.TWST2NL.vector(m1=219.7, m2=10.3, k1=68600.0, k2=250490.0, c=2207.5)
     road = bump_under(model, p, "rear", 0.12, 4.8, 40 / 3.6)
     t = np.arange(0, 1.5 + 5e-4, 1e-3)
     sim = model.simulate(p, t, road)

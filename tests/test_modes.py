@@ -126,9 +126,9 @@ def test_pairing_survives_damping_that_reorders_the_modes(rickshaw):
 
 def test_overdamped_modes_are_reported_not_dropped(rickshaw):
     # the 2-DOF corner with a damper far past critical for the wheel
-    p = np.array([114.7, 7.0, 48000.0, 250490.0, 40000.0])
+    ms, mu, k1, k2, c = 114.7, 7.0, 48000.0, 250490.0, 40000.0
+    p = twst.TWST2.vector(m1=ms, m2=mu, k1=k1, k2=k2, c=c)
     m = twst.TWST2.modes(p)
-    ms, mu, k1, k2, c = p
     M, C, K = np.diag([ms, mu]), c * np.array([[1, -1], [-1, 1.0]]), np.array([[k1, -k1], [-k1, k1 + k2]])
     ref = follow_damping(M, C, K)
     assert m.overdamped.tolist() == [False, True]
@@ -141,7 +141,7 @@ def test_overdamped_modes_are_reported_not_dropped(rickshaw):
     assert np.isclose(m.f_n_hz[0], abs(ref[0][0]) / (2 * np.pi), rtol=1e-9)
     # and on the 6-DOF vehicle with very stiff rear dampers: six modes, two of them overdamped
     q = rickshaw.copy()
-    q[8] = 40000.0
+    q[twst.TWST6.index("c2")] = 40000.0
     m6 = twst.TWST6.modes(q)
     ref6 = follow_damping(*paper_matrices(*q), SYMMETRY)
     assert m6.overdamped.sum() == sum(pair[0].imag == 0 for pair in ref6) >= 2

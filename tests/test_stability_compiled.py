@@ -136,8 +136,10 @@ def test_contact_flags_default_to_the_sign_of_the_compression(rng):
 
 
 def test_tip_over_thresholds_and_geometry_from_the_c():
-    p = np.array([440, 10.3, 145, 330, 26000, 48000, 250490, 1200, 2207.5, 1.33, 0.67, 0.575, 0.55])
-    m1, L1, L2, b, h, k2, k3 = p[0], p[9], p[10], p[11], p[12], p[5], p[6]
+    v = dict(m1=440, m2=10.3, Ixx=145, Iyy=330, k1=26000, k2=48000, k3=250490, c1=1200, c2=2207.5, L1=1.33, L2=0.67,
+             b=0.575, h=0.55)
+    p = SIX.vector(**v)
+    m1, L1, L2, b, h, k2, k3 = (v[n] for n in ("m1", "L1", "L2", "b", "h", "k2", "k3"))
     th = SIX.tip_over(p)
     a = b * L1 / (h * (L1 + L2))
     d = b * L1 / np.hypot(L1 + L2, b)
