@@ -13,6 +13,7 @@ rear-left tyre's time in the air, and the wall time against the crossing's own.
 
 Not a test: it prints numbers (the tests hold ME to 1e-4 and CS at 1 ms to 1e-3).
 """
+import sys
 import tempfile
 import time
 from pathlib import Path
@@ -27,29 +28,10 @@ from twst.export import fmu
 from twst.io import params
 from twst.road.wheels import bump_under
 
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
+from helpers import airborne, peak  # noqa: E402  (the figures tests/test_fmu.py checks, written once)
+
 INPUTS = ("road_front", "road_rear_left", "road_rear_right")
-
-
-def airborne(t, g):
-    total, off = 0.0, None
-    for i in range(1, len(t)):
-        a, b = g[i - 1], g[i]
-        if off is None and a >= 0 > b:
-            off = t[i - 1] + (t[i] - t[i - 1]) * a / (a - b)
-        elif off is not None and a < 0 <= b:
-            total += t[i - 1] + (t[i] - t[i - 1]) * a / (a - b) - off
-            off = None
-    return total + (t[-1] - off if off is not None else 0.0)
-
-
-def peak(t, f):
-    f = np.abs(f)
-    i = int(np.argmax(f))
-    if 0 < i < f.size - 1:
-        c2, c1, c0 = np.polyfit(t[i - 1:i + 2] - t[i], f[i - 1:i + 2], 2)
-        if c2 < 0:
-            return max(f[i], c0 - c1 * c1 / (4 * c2))
-    return f[i]
 
 
 def inputs_in_rhs(stock):

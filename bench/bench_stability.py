@@ -1,7 +1,7 @@
 """twst benchmark (`make bench`): bump crossings of the nonlinear 6-DOF
 vehicle, measured side by side in this one run against what a user would
 write without twst: the same model as a NumPy right-hand side (Newton-Euler
-with the exact rotation), integrated by SciPy's solve_ivp with the same method
+with the exact rotation: tests/reference_vehicle.py, the tests' independent model), integrated by SciPy's solve_ivp with the same method
 (RK45 is Dormand-Prince 5(4), as twst's generated integrator), the same
 tolerances and the same event handling (each tyre's compression a terminal
 event, the contact flag switched and the integration restarted).  Accuracy of
@@ -14,92 +14,33 @@ both is measured against that NumPy model at rtol 1e-12 (DOP853).
 Not a test: it prints numbers and the targets they are held against.
 """
 import math
+import sys
 import time
+from pathlib import Path
 
 import numpy as np
-from scipy.integrate import solve_ivp
 
 import twst
 from twst.analysis import crossing as crossing_mod
 from twst.road.wheels import bump_under
 
-RICKSHAW = dict(m1=440, m2=10.3, Ixx=145, Iyy=330, k1=26000, k2=48000, k3=250490, c1=1200, c2=2207.5, L1=1.33,
-                L2=0.67, b=0.575, h=0.55)
-P = twst.TWST6NL.vector(**RICKSHAW)
-G = 9.80665
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
+import reference_vehicle  # noqa: E402  (the tests' independent NumPy model: the baseline, written once)
+
+P = twst.TWST6NL.vector(**reference_vehicle.RICKSHAW_VALUES)
 RTOL, ATOL = 1e-8, 1e-10
 SPEEDS = np.linspace(5.0, 60.0, 56)
 
 
 # ------------------------------------------------------------------ the user's model, NumPy + SciPy
 
-class UserVehicle:
-    """The 6-DOF vehicle as a user would code it from Newton-Euler."""
-
-    def __init__(self, p):
-        v = dict(zip(twst.TWST6NL.parameter_names, p, strict=True))
-        self.m1, self.m2, self.Ixx, self.Iyy, self.k3, self.h = (v[n] for n in ("m1", "m2", "Ixx", "Iyy", "k3", "h"))
-        k1, k2, c1, c2, L1, L2, b = (v[n] for n in ("k1", "k2", "c1", "c2", "L1", "L2", "b"))
-        self.tops = np.array([[L1, 0, 0], [-L2, b, 0], [-L2, -b, 0]], float)
-        self.k, self.c = np.array([k1, k2, k2]), np.array([c1, c2, c2])
-        self.F0 = self.m1 * G * np.array([L2, L1 / 2, L1 / 2]) / (L1 + L2)
-        self.N0 = self.F0 + self.m2 * G
-        self.Ib = np.diag([self.Ixx, self.Iyy, 0.0])
-
-    def rhs(self, t, s, road, mode):
-        th, al = s[1], s[2]
-        ct, st, ca, sa = math.cos(th), math.sin(th), math.cos(al), math.sin(al)
-        Rx = np.array([[1, 0, 0], [0, ct, -st], [0, st, ct]])
-        R = Rx @ np.array([[ca, 0, -sa], [0, 1, 0], [sa, 0, ca]])
-        e_x, w_al = np.array([1.0, 0, 0]), Rx @ np.array([0, -1.0, 0])
-        omega = s[7] * e_x + s[8] * w_al
-        arms = self.tops @ R.T
-        F = (self.F0 - self.k * (s[0] + arms[:, 2] - s[3:6])
-             - self.c * (s[6] + np.cross(omega, arms)[:, 2] - s[9:12]))
-        N = mode * (self.N0 + self.k3 * (road(t) - s[3:6]))
-        tau = np.cross(arms, np.outer(F, [0, 0, 1.0])).sum(axis=0)
-        Is = R @ self.Ib @ R.T
-        rest = Is @ (s[7] * s[8] * np.cross(e_x, w_al)) + np.cross(omega, Is @ omega)
-        A = np.array([[e_x @ Is @ e_x, e_x @ Is @ w_al], [w_al @ Is @ e_x, w_al @ Is @ w_al]])
-        acc = np.linalg.solve(A, [e_x @ (tau - rest), w_al @ (tau - rest)])
-        return np.concatenate([s[6:12], [(F.sum() - self.m1 * G) / self.m1], acc, (N - F - self.m2 * G) / self.m2])
-
-
 def user_crossing(p, speed, t_out, method="RK45", rtol=RTOL, atol=ATOL):
-    """The crossing with solve_ivp: terminal events on each tyre's compression, restarts at each
-    contact change and at the bump's edges.  Returns (states at t_out, events)."""
-    v = UserVehicle(p)
-    span = 4.8 / speed
-
-    def road(t):
-        y = np.zeros(3)
-        if 0 < t < span:
-            y[1] = 0.06 * (1 - math.cos(2 * math.pi * t / span))
-        return y
-
-    mode, s, t, events, xs = np.ones(3), np.zeros(12), 0.0, [], []
-    for stop in (span, t_out[-1]):
-        while t < stop:
-            evs = []
-            for i in range(3):
-                def e(tt, ss, i=i):
-                    return v.N0[i] / v.k3 + road(tt)[i] - ss[3 + i]
-                e.terminal, e.direction = True, -1 if mode[i] else 1
-                evs.append(e)
-            sol = solve_ivp(lambda tt, ss: v.rhs(tt, ss, road, mode), (t, stop), s, method=method, rtol=rtol,
-                            atol=atol, events=evs, dense_output=True)
-            te = t_out[(t_out >= t) & (t_out < stop) & (t_out <= sol.t[-1])]
-            if te.size:
-                xs.append(sol.sol(te).T)
-            fired = [i for i in range(3) if len(sol.t_events[i])]
-            if sol.status == 1 and fired:
-                i = fired[0]
-                t, s = sol.t_events[i][0], sol.y_events[i][0]
-                events.append((t, i, 1 if mode[i] == 0 else -1))
-                mode[i] = 1 - mode[i]
-            else:
-                t, s = stop, sol.y[:, -1]
-    return np.vstack(xs + [s]), events
+    """The crossing as a user would write it: tests/reference_vehicle.py's Newton-Euler model (NumPy)
+    with solve_ivp, terminal events on each tyre's compression, restarts at each contact change and at
+    the bump's edges.  Returns (states at t_out, events)."""
+    road, breaks = reference_vehicle.bump_road(0.12, 4.8, speed, (0.0, 0.0, 0.0), (False, True, False))
+    events, x = reference_vehicle.simulate(p, road, breaks, t_out[-1], t_out, method=method, rtol=rtol, atol=atol)
+    return x, events
 
 
 def user_figures(x, events):

@@ -1,6 +1,7 @@
 """What several test files need, written once: an independent solution of the
 2-DOF rear corner, plausible parameter sets by name, the twst command, the
-README's code blocks, the checks a C caller plans."""
+README's code blocks, the checks a C caller plans, the figures of a sampled
+simulation result (also bench/bench_fmu.py's)."""
 import re
 import subprocess
 import sys
@@ -152,3 +153,28 @@ def readme_block(lang: str, marker: str) -> str:
     found = [code for kind, code in readme_blocks() if kind == lang and marker in code]
     assert len(found) == 1, f"README.md: {len(found)} {lang} blocks contain {marker!r}, expected one"
     return found[0]
+
+
+# ------------------------------------------------------------------ figures of a sampled result
+def airborne(t, compression):
+    """Time with compression < 0, each crossing interpolated linearly between samples."""
+    total, off = 0.0, None
+    for i in range(1, len(t)):
+        a, b = compression[i - 1], compression[i]
+        if off is None and a >= 0 > b:
+            off = t[i - 1] + (t[i] - t[i - 1]) * a / (a - b)
+        elif off is not None and a < 0 <= b:
+            total += t[i - 1] + (t[i] - t[i - 1]) * a / (a - b) - off
+            off = None
+    return total + (t[-1] - off if off is not None else 0.0)
+
+
+def peak(t, f):
+    """max |f|: the largest sample, refined by the parabola through it and its neighbours (any spacing)."""
+    f = np.abs(np.asarray(f))
+    i = int(np.argmax(f))
+    if 0 < i < f.size - 1 and t[i - 1] < t[i] < t[i + 1]:
+        c2, c1, c0 = np.polyfit(t[i - 1:i + 2] - t[i], f[i - 1:i + 2], 2)
+        if c2 < 0:
+            return max(f[i], c0 - c1 * c1 / (4 * c2))
+    return f[i]

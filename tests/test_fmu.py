@@ -26,7 +26,7 @@ import numpy as np
 import pytest
 
 from conftest import ROOT
-from helpers import planned_checks, readme_block, run_twst
+from helpers import airborne, peak, planned_checks, readme_block, run_twst
 
 CC = shutil.which("cc") or shutil.which("gcc")
 
@@ -129,30 +129,6 @@ def input_table(road, t_end, names, dt=1e-4):
 
 
 # ------------------------------------------------------------------ figures of a sampled FMU result
-def airborne(t, compression):
-    """Time with compression < 0, each crossing interpolated linearly between samples."""
-    total, off = 0.0, None
-    for i in range(1, len(t)):
-        a, b = compression[i - 1], compression[i]
-        if off is None and a >= 0 > b:
-            off = t[i - 1] + (t[i] - t[i - 1]) * a / (a - b)
-        elif off is not None and a < 0 <= b:
-            total += t[i - 1] + (t[i] - t[i - 1]) * a / (a - b) - off
-            off = None
-    return total + (t[-1] - off if off is not None else 0.0)
-
-
-def peak(t, f):
-    """max |f|: the largest sample, refined by the parabola through it and its neighbours (any spacing)."""
-    f = np.abs(np.asarray(f))
-    i = int(np.argmax(f))
-    if 0 < i < f.size - 1 and t[i - 1] < t[i] < t[i + 1]:
-        c2, c1, c0 = np.polyfit(t[i - 1:i + 2] - t[i], f[i - 1:i + 2], 2)
-        if c2 < 0:
-            return max(f[i], c0 - c1 * c1 / (4 * c2))
-    return f[i]
-
-
 def rel(a, b):
     return abs(a - b) / abs(b)
 
